@@ -1,0 +1,12 @@
+add_library(gv_shared STATIC
+  atomic_output.cpp
+  cli.cpp
+  error.cpp
+  progress.cpp
+  stats.cpp
+)
+target_compile_options(gv_shared PRIVATE ${GV_WARNINGS})
+target_compile_definitions(gv_shared PRIVATE GV_VERSION="${PROJECT_VERSION}")
+target_include_directories(gv_shared PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(gv_shared PUBLIC CLI11::CLI11 nlohmann_json::nlohmann_json TBB::tbb Eigen3::Eigen
+  Threads::Threads)

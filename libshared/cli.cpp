@@ -1,0 +1,81 @@
+#include "libshared/cli.h"
+
+#include "libshared/error.h"
+#include "libshared/stats.h"
+
+#include <iostream>
+
+#ifndef GV_VERSION
+#define GV_VERSION "0.0.0"
+#endif
+
+namespace gv {
+namespace {
+
+std::string g_tool = "gv";
+std::string g_provenance = "gv " GV_VERSION;
+CommonOptions g_common;
+
+void print_error(const std::string& message) { std::cerr << g_tool << ": " << message << "\n"; }
+
+} // namespace
+
+const std::string& tool_name() { return g_tool; }
+const std::string& provenance() { return g_provenance; }
+const CommonOptions& common_options() { return g_common; }
+
+void warn(const std::string& message) {
+  if (!g_common.quiet) std::cerr << g_tool << ": warning: " << message << "\n";
+}
+
+void note(const std::string& message, int level) {
+  if (g_common.verbose >= level) std::cerr << g_tool << ": " << message << "\n";
+}
+
+Cli::Cli(std::string name, std::string description) : app_(std::move(description), name) {
+  g_tool = name;
+  app_.set_version_flag("--version", name + " " GV_VERSION);
+  app_.add_flag("-q,--quiet", common_.quiet, "No warnings and no progress on stderr");
+  app_.add_flag("-v,--verbose", common_.verbose, "Notes on stderr (-vv for more)");
+  app_.add_option("--threads", common_.threads, "Worker threads (0: one per core)")
+      ->capture_default_str();
+  app_.add_option("--stats", common_.stats, "Write timings and quality figures as JSON to FILE");
+}
+
+int Cli::run(int argc, char** argv, const std::function<int()>& body) {
+  g_provenance = g_tool + " " GV_VERSION;
+  for (int i = 1; i < argc; ++i) g_provenance += std::string(" ") + argv[i];
+  try {
+    app_.parse(argc, argv);
+  } catch (const CLI::CallForHelp&) {
+    std::cout << app_.help();
+    return 0;
+  } catch (const CLI::CallForAllHelp&) {
+    std::cout << app_.help("", CLI::AppFormatMode::All);
+    return 0;
+  } catch (const CLI::CallForVersion&) {
+    std::cout << g_tool << " " GV_VERSION << "\n";
+    return 0;
+  } catch (const CLI::ParseError& e) {
+    print_error(std::string(e.what()) + " (see " + g_tool + " --help)");
+    return 2;
+  }
+  g_common = common_;
+  try {
+    Timer total("total");
+    int status = body();
+    total.stop();
+    if (!common_.stats.empty()) write_stats(common_.stats);
+    return status;
+  } catch (const UsageError& e) {
+    print_error(e.what());
+    return 2;
+  } catch (const Error& e) {
+    print_error(e.what());
+  } catch (const std::exception& e) {
+    print_error(e.what());
+  }
+  return 1;
+}
+
+} // namespace gv

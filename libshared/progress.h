@@ -1,0 +1,26 @@
+#pragma once
+// "gv-x: WHAT 37/120" on stderr, rewritten in place, only when stderr is a terminal and not -q:
+// silence in a pipe or a Makefile. step() may be called from worker threads.
+#include <atomic>
+#include <cstddef>
+#include <string>
+
+namespace gv {
+
+class Progress {
+public:
+  Progress(std::string what, std::size_t total);
+  ~Progress();
+  Progress(const Progress&) = delete;
+  Progress& operator=(const Progress&) = delete;
+  void step(std::size_t n = 1);
+
+private:
+  std::string what_;
+  std::size_t total_;
+  std::atomic<std::size_t> done_{0};
+  std::atomic<int> shown_percent_{-1};
+  bool enabled_;
+};
+
+} // namespace gv

@@ -1,0 +1,4 @@
+gv_add_unit_test(test_libshared SOURCES
+  atomic_output_test.cpp
+  cli_test.cpp
+)
