@@ -1,0 +1,45 @@
+#pragma once
+// A capture tree (DESIGN.md §3):
+//   DIR/cameras.yaml
+//   DIR/<motion>/<camera>/<frame>.png      frames as PNG sequences (frame = 4 digits, 0000.png)
+//   DIR/<motion>/<camera>.{avi,mkv,mp4}    or one video file per camera, decoded with libav
+//   DIR/<motion>/mask/<camera>/<frame>.png masks, 8-bit, 255 = person (values >= 128 count as person)
+#include "formats/rig.h"
+
+#include <opencv2/core.hpp>
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace gv {
+
+class Capture {
+public:
+  // Reads DIR/cameras.yaml; throws gv::Error when it is missing or bad.
+  explicit Capture(std::filesystem::path dir);
+
+  const std::filesystem::path& dir() const { return dir_; }
+  const Rig& rig() const { return rig_; }
+  // Motions present (folders holding a folder or video per camera), sorted.
+  std::vector<std::string> motions() const;
+  // Number of frames of a motion (from the first camera's sequence or video); throws when unknown.
+  int frame_count(const std::string& motion) const;
+
+  // 8-bit BGR image of a camera at a frame, checked against the camera's size.
+  cv::Mat image(const std::string& motion, int camera, int frame) const;
+  // 8-bit single-channel mask (0 or 255 after thresholding at 128), checked against the camera's size.
+  cv::Mat mask(const std::string& motion, int camera, int frame) const;
+
+  std::filesystem::path image_path(const std::string& motion, int camera, int frame) const;
+  std::filesystem::path mask_path(const std::string& motion, int camera, int frame) const;
+
+  // "0007" for 7.
+  static std::string frame_name(int frame);
+
+private:
+  std::filesystem::path dir_;
+  Rig rig_;
+};
+
+} // namespace gv
