@@ -1,0 +1,54 @@
+#pragma once
+// The motion graph of a character (DESIGN.md §3): JSON with the frame rate, the clips (cyclic states
+// such as idle, walk, jog, or one-shot moves such as a kick) and the transitions between them. Each has
+// its geometry video (a path relative to the JSON file), its root motion per frame and the frames where
+// it may be left or entered.
+//
+//   { "format": "gv-motion-graph", "version": 1, "fps": 25,
+//     "clips": [ { "name": "walk", "video": "walk.avi", "frames": 25, "cyclic": true,
+//                  "root": [[x, y, z, heading], ...],   // one per frame, clip coordinates, radians
+//                  "leave": [0, 12], "enter": [0, 12] } ],
+//     "transitions": [ { "name": "walk-jog", "video": "walk-jog.avi", "frames": 5, "from": "walk",
+//                        "to": "jog", "leave": [12], "enter": [0], "root": [...] } ] }
+//
+// For a transition, "leave" holds the frame of `from` where the transition starts and "enter" the frame of
+// `to` where it arrives.
+#include <Eigen/Core>
+
+#include <string>
+#include <vector>
+
+namespace gv {
+
+struct RootPose {
+  Eigen::Vector3d position = Eigen::Vector3d::Zero();
+  double heading = 0; // about the rig's up axis, radians
+};
+
+struct MotionClip {
+  std::string name;
+  std::string video;
+  int frames = 0;
+  bool cyclic = false;          // clips only: the last frame flows into the first
+  std::vector<RootPose> root;   // one per frame
+  std::vector<int> leave;       // frames (of this clip, or of `from` for a transition) to leave at
+  std::vector<int> enter;       // frames (of this clip, or of `to` for a transition) to enter at
+  std::string from, to;         // transitions only
+};
+
+struct MotionGraph {
+  double fps = 25;
+  std::vector<MotionClip> clips;
+  std::vector<MotionClip> transitions;
+  // The clip with this name, or nullptr.
+  const MotionClip* clip(const std::string& name) const;
+};
+
+// Reads and checks a graph: the JSON must parse and every field must be present, of the right type and
+// consistent (unique names, one root pose per frame, frames in range, transitions between known clips).
+// A problem throws gv::Error(path, "FIELD: reason"), FIELD spelled as in the file (clips[1].root[3]).
+MotionGraph read_motion_graph(const std::string& path);
+// Writes atomically, byte-stable for the same graph.
+void write_motion_graph(const MotionGraph& graph, const std::string& path);
+
+} // namespace gv

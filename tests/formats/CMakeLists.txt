@@ -1,0 +1,2 @@
+# One test binary per format module: a broken module does not stop the others' tests from building.
+gv_add_unit_test(test_motion_graph SOURCES motion_graph_test.cpp LIBS gv_format_motion_graph)

@@ -1,0 +1,106 @@
+#include "formats/motion_graph.h"
+
+#include "libshared/error.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+namespace fs = std::filesystem;
+
+namespace {
+
+gv::MotionClip clip(const std::string& name, int frames, bool cyclic) {
+  gv::MotionClip c;
+  c.name = name;
+  c.video = name + ".avi";
+  c.frames = frames;
+  c.cyclic = cyclic;
+  for (int f = 0; f < frames; ++f) c.root.push_back({Eigen::Vector3d(0.05 * f, 0, 0.9), 0.01 * f});
+  c.leave = {0, frames / 2};
+  c.enter = {0};
+  return c;
+}
+
+gv::MotionGraph small_graph() {
+  gv::MotionGraph g;
+  g.clips = {clip("idle", 10, true), clip("walk", 25, true)};
+  gv::MotionClip t = clip("idle-walk", 5, false);
+  t.from = "idle";
+  t.to = "walk";
+  t.leave = {5};
+  t.enter = {0};
+  g.transitions = {t};
+  return g;
+}
+
+fs::path scratch(const std::string& name) {
+  auto dir = fs::temp_directory_path() / "gv-motion-graph-test";
+  fs::create_directories(dir);
+  return dir / name;
+}
+
+std::string error_of(const std::string& text) {
+  auto path = scratch("bad.json");
+  std::ofstream(path) << text;
+  try {
+    gv::read_motion_graph(path.string());
+  } catch (const gv::Error& e) {
+    return e.reason();
+  }
+  return "no error";
+}
+
+std::string slurp(const fs::path& p) {
+  std::ifstream f(p, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(f), {});
+}
+
+} // namespace
+
+TEST(MotionGraph, RoundTrip) {
+  auto path = scratch("graph.json");
+  gv::write_motion_graph(small_graph(), path.string());
+  gv::MotionGraph g = gv::read_motion_graph(path.string());
+  ASSERT_EQ(g.clips.size(), 2u);
+  ASSERT_EQ(g.transitions.size(), 1u);
+  EXPECT_EQ(g.clips[1].name, "walk");
+  EXPECT_TRUE(g.clips[1].cyclic);
+  EXPECT_EQ(g.clips[1].root[24].position.x(), 0.05 * 24);
+  EXPECT_EQ(g.clips[1].root[24].heading, 0.01 * 24);
+  EXPECT_EQ(g.transitions[0].from, "idle");
+  EXPECT_EQ(g.transitions[0].leave, std::vector<int>{5});
+  // Byte-stable: writing what was read gives the same file.
+  auto again = scratch("again.json");
+  gv::write_motion_graph(g, again.string());
+  EXPECT_EQ(slurp(path), slurp(again));
+}
+
+TEST(MotionGraph, SchemaErrorsNameTheField) {
+  const std::string head = R"({"format": "gv-motion-graph", "version": 1, "fps": 25, )";
+  const std::string idle =
+      R"({"name": "idle", "video": "i.avi", "frames": 2, "cyclic": true, "root": [[0,0,0,0],[0,0,0,0]], "leave": [0], "enter": [0]})";
+  EXPECT_EQ(error_of(""), "empty file");
+  EXPECT_EQ(error_of("{not json"), "not JSON");
+  EXPECT_EQ(error_of(R"({"format": "other"})"), "format: expected \"gv-motion-graph\"");
+  EXPECT_EQ(error_of(head + R"("transitions": []})"), "clips: missing");
+  EXPECT_EQ(error_of(head + R"("clips": [], "transitions": []})"), "clips: expected a non-empty array");
+  EXPECT_EQ(error_of(head + R"("clips": [{"name": "idle"}], "transitions": []})"), "clips[0].video: missing");
+  EXPECT_EQ(error_of(head + R"("clips": [{"name": "idle", "video": "i.avi", "frames": 3, "cyclic": true, "root": [[0,0,0,0]], "leave": [], "enter": []}], "transitions": []})"),
+            "clips[0].root: 1 poses for 3 frames");
+  EXPECT_EQ(error_of(head + R"("clips": [{"name": "idle", "video": "i.avi", "frames": 1, "cyclic": true, "root": [[0,0,"x",0]], "leave": [], "enter": []}], "transitions": []})"),
+            "clips[0].root[0]: expected finite numbers");
+  EXPECT_EQ(error_of(head + R"("clips": [{"name": "idle", "video": "i.avi", "frames": 1, "cyclic": true, "root": [[0,0,0,0]], "leave": [4], "enter": []}], "transitions": []})"),
+            "clips[0].leave[0]: frame 4 outside 0..0");
+  EXPECT_EQ(error_of(head + R"("clips": [)" + idle + "," + idle + R"(], "transitions": []})"),
+            "clips[1].name: 'idle' is used twice");
+  EXPECT_EQ(error_of(head + R"("clips": [)" + idle +
+                     R"(], "transitions": [{"name": "t", "video": "t.avi", "frames": 1, "root": [[0,0,0,0]], "from": "idle", "to": "jog", "leave": [0], "enter": [0]}]})"),
+            "transitions[0].to: no clip named 'jog'");
+  EXPECT_EQ(error_of(head + R"("fps": -1})"), "fps: must be positive");
+}
+
+TEST(MotionGraph, MissingFile) {
+  EXPECT_THROW(gv::read_motion_graph("/nonexistent/graph.json"), gv::Error);
+}
