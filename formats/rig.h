@@ -16,6 +16,7 @@ struct Rig {
   Eigen::Vector3d up = Eigen::Vector3d::UnitZ(); // unit world direction that points up
   double floor = 0;                              // the floor is {X : up·X = floor}
   std::string units = "m";                       // world unit ("m"; "dm" etc. for converted sets)
+  std::string comment; // why up, floor or units are what they are, when inferred; YAML comment lines
   // Index of the camera with this name; throws gv::Error(file, ...) when there is none.
   int index(const std::string& name, const std::string& file = "") const;
 };
@@ -38,6 +39,10 @@ Rig read_tsinghua_calib(const std::string& path);
 Camera camera_from_projection(const Eigen::Matrix<double, 3, 4>& P, const std::string& name, int width,
                               int height, const std::string& file);
 Eigen::Matrix<double, 3, 4> read_projection_matrix(const std::string& path);
+// The MIT set's calibration folder: Camera1.Pmat.cal, Camera2.Pmat.cal, ... as cameras cam1, cam2, ...;
+// metres, y up, floor y = 0. Image size from ../silhouettes/Silhouette<c>_0000.png when present (else
+// 1600×1200).
+Rig read_mit_calibration(const std::string& dir);
 
 // Checks one camera's values; throws gv::Error(file, "camera NAME: reason").
 void check_camera(const Camera& camera, const std::string& file);

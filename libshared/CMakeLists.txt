@@ -1,5 +1,6 @@
 add_library(gv_shared STATIC
   atomic_output.cpp
+  camera.cpp
   cli.cpp
   error.cpp
   progress.cpp
