@@ -1,11 +1,13 @@
 #pragma once
-// Meshes on disk: binary little-endian PLY through OpenMesh, with vertex normals (nx ny nz) and colours
-// (red green blue, uchar), provenance in a comment, and the extra vertex properties of libshared/mesh.h
-// as double scalars: "sphere" as sx sy sz, "material" as mx my mz. MeshLab and Blender open such files
-// (they ignore what they do not know). OBJ and OFF are read too (the test meshes in ../shared/data).
+// Meshes on disk: binary little-endian PLY with vertex normals (nx ny nz) and colours (red green blue,
+// uchar), provenance in a comment, and the extra vertex properties of libshared/mesh.h as double scalars:
+// "sphere" as sx sy sz, "material" as mx my mz. MeshLab and Blender open such files (they ignore what
+// they do not know). OBJ and OFF are read too (the test meshes in ../shared/data).
 #include "libshared/mesh.h"
 
+#include <array>
 #include <string>
+#include <vector>
 
 namespace gv {
 
@@ -13,9 +15,25 @@ struct MeshContents {
   bool normals = false, colours = false, sphere = false, material = false;
 };
 
-// Reads a mesh. Checks before OpenMesh sees the file (a missing, empty or truncated file, another format,
-// a face that indexes past the vertices, a NaN position) and throws gv::Error(path, reason). Properties
-// the file holds are attached under the names above; `contents` (optional) says which were present.
+// A mesh file as it is, before OpenMesh sees it: #V positions, #F triangles (polygons are split into
+// fans), and per-vertex arrays that are either #V long or empty when the file lacks them. gv-info
+// describes this, so that it can report what a Mesh cannot hold (edges with more than two faces).
+struct RawMesh {
+  std::vector<OpenMesh::Vec3d> points, normals, sphere, material;
+  std::vector<OpenMesh::Vec3uc> colours;
+  std::vector<std::array<int, 3>> faces;
+  MeshContents contents() const;
+};
+
+// Reads and checks a mesh file: a missing, empty or truncated file, another format, a header that does
+// not parse, a face that indexes past the vertices or repeats one, a NaN or infinite position each throw
+// gv::Error(path, reason).
+RawMesh read_raw_mesh(const std::string& path);
+
+// Reads a mesh. Checks as read_raw_mesh does, and also that OpenMesh can hold every face: a non-manifold
+// edge or vertex, or faces oriented against each other, throw gv::Error(path, reason) naming how many.
+// Properties the file holds are attached under the names above; normals are computed when the file has
+// none. `contents` (optional) says which were present.
 Mesh read_mesh(const std::string& path, MeshContents* contents = nullptr);
 
 // Writes binary PLY atomically: normals always (computed if the mesh has none), colours when `colours`,

@@ -3,6 +3,7 @@ add_library(gv_shared STATIC
   camera.cpp
   cli.cpp
   error.cpp
+  mesh_topology.cpp
   progress.cpp
   stats.cpp
 )
@@ -11,3 +12,4 @@ target_compile_definitions(gv_shared PRIVATE GV_VERSION="${PROJECT_VERSION}")
 target_include_directories(gv_shared PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(gv_shared PUBLIC CLI11::CLI11 nlohmann_json::nlohmann_json TBB::tbb Eigen3::Eigen
   Threads::Threads)
+target_link_libraries(gv_shared PUBLIC OpenMeshCore)
