@@ -4,6 +4,7 @@ add_library(gv_shared STATIC
   cli.cpp
   error.cpp
   mesh_topology.cpp
+  point_mesh_distance.cpp
   progress.cpp
   stats.cpp
 )

@@ -1,4 +1,5 @@
 gv_add_unit_test(test_libshared SOURCES
   atomic_output_test.cpp
   cli_test.cpp
+  point_mesh_distance_test.cpp
 )
