@@ -3,3 +3,4 @@ gv_add_library(gv_format_motion_graph SOURCES motion_graph.cpp LIBS nlohmann_jso
 gv_add_library(gv_format_rig SOURCES rig.cpp LIBS opencv_core)
 gv_add_library(gv_format_capture SOURCES capture.cpp LIBS gv_format_rig opencv_core opencv_imgcodecs opencv_imgproc PkgConfig::LIBAV)
 gv_add_library(gv_format_mesh SOURCES mesh.cpp LIBS OpenMeshCore)
+gv_add_library(gv_format_geometry_image SOURCES geometry_image.cpp LIBS OpenImageIO::OpenImageIO)

@@ -1,0 +1,174 @@
+#include "formats/geometry_image.h"
+
+#include "libshared/error.h"
+#include "libshared/octahedral.h"
+
+#include <OpenImageIO/imageio.h>
+#include <gtest/gtest.h>
+
+#include <Imath/half.h>
+
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+
+namespace fs = std::filesystem;
+
+namespace {
+
+class GeometryImageFile : public ::testing::Test {
+protected:
+  void SetUp() override {
+    dir = fs::temp_directory_path() /
+          ("gv-gim-" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+  }
+  void TearDown() override { fs::remove_all(dir); }
+  std::string at(const std::string& name) const { return (dir / name).string(); }
+  fs::path dir;
+};
+
+gv::GeometryImage ellipsoid(int N) {
+  gv::GeometryImage g;
+  g.size = N;
+  for (int r = 0; r < N; ++r)
+    for (int c = 0; c < N; ++c) {
+      Eigen::Vector3d d = gv::octahedral_direction(r, c, N);
+      g.position.push_back(Eigen::Vector3f(0.3f * d.x(), 0.2f * d.y(), 0.9f * d.z() + 1.0f));
+      g.normal.push_back(d.cast<float>());
+      g.colour.push_back(Eigen::Vector3f(float(r) / (N - 1), float(c) / (N - 1), 0.5f));
+    }
+  return g;
+}
+
+std::string read_bytes(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), {}};
+}
+
+// Writes an EXR with the given channel names through OpenImageIO, bypassing gv's writer.
+void write_raw(const std::string& path, int w, int h, const std::vector<std::string>& names, float value) {
+  OIIO::ImageSpec spec(w, h, static_cast<int>(names.size()), OIIO::TypeDesc::FLOAT);
+  spec.channelnames = names;
+  std::vector<float> pixels(static_cast<std::size_t>(w) * h * names.size(), value);
+  auto out = OIIO::ImageOutput::create(path);
+  ASSERT_TRUE(out && out->open(path, spec) && out->write_image(OIIO::TypeDesc::FLOAT, pixels.data()) &&
+              out->close());
+}
+
+std::string error_of(const std::string& path) {
+  try {
+    gv::read_geometry_image(path);
+  } catch (const gv::Error& e) {
+    EXPECT_EQ(e.file(), path);
+    return e.reason();
+  }
+  ADD_FAILURE() << path << " was read without an error";
+  return "";
+}
+
+TEST_F(GeometryImageFile, RoundTrip) {
+  auto g = ellipsoid(17);
+  gv::write_geometry_image(g, at("a.exr"));
+  auto back = gv::read_geometry_image(at("a.exr"));
+  EXPECT_EQ(back.size, 17);
+  EXPECT_EQ(back.level(), 4);
+  EXPECT_EQ(back.units, "m");
+  ASSERT_EQ(back.position.size(), g.position.size());
+  ASSERT_EQ(back.normal.size(), g.normal.size());
+  ASSERT_EQ(back.colour.size(), g.colour.size());
+  for (std::size_t i = 0; i < g.position.size(); ++i) {
+    EXPECT_EQ(back.position[i], g.position[i]); // float32: exact
+    for (int k = 0; k < 3; ++k) {
+      EXPECT_EQ(back.normal[i][k], float(Imath::half(g.normal[i][k])));
+      EXPECT_EQ(back.colour[i][k], float(Imath::half(g.colour[i][k])));
+    }
+  }
+}
+
+TEST_F(GeometryImageFile, HeaderAndChannelFormats) {
+  gv::write_geometry_image(ellipsoid(33), at("a.exr"));
+  auto in = OIIO::ImageInput::open(at("a.exr"));
+  ASSERT_TRUE(in);
+  const auto& spec = in->spec();
+  EXPECT_EQ(spec.get_int_attribute("gv:size"), 33);
+  EXPECT_EQ(spec.get_int_attribute("gv:level"), 5);
+  EXPECT_EQ(spec.get_string_attribute("gv:units"), "m");
+  EXPECT_EQ(spec.get_string_attribute("gv:layout"), "octahedral");
+  EXPECT_FALSE(spec.get_string_attribute("Software").empty());
+  for (int c = 0; c < spec.nchannels; ++c) {
+    bool position = spec.channelnames[c].rfind("P.", 0) == 0;
+    EXPECT_EQ(spec.channelformat(c), position ? OIIO::TypeDesc::FLOAT : OIIO::TypeDesc::HALF)
+        << spec.channelnames[c];
+  }
+}
+
+TEST_F(GeometryImageFile, ByteStable) {
+  auto g = ellipsoid(17);
+  gv::write_geometry_image(g, at("a.exr"));
+  gv::write_geometry_image(g, at("b.exr"));
+  EXPECT_EQ(read_bytes(at("a.exr")), read_bytes(at("b.exr")));
+  EXPECT_EQ(std::distance(fs::directory_iterator(dir), fs::directory_iterator()), 2); // no temp left
+}
+
+TEST_F(GeometryImageFile, PositionsOnly) {
+  auto g = ellipsoid(5);
+  g.normal.clear();
+  g.colour.clear();
+  gv::write_geometry_image(g, at("a.exr"));
+  auto back = gv::read_geometry_image(at("a.exr"));
+  EXPECT_TRUE(back.normal.empty());
+  EXPECT_TRUE(back.colour.empty());
+  EXPECT_EQ(back.position, g.position);
+}
+
+TEST_F(GeometryImageFile, OtherSpellings) {
+  write_raw(at("lower.exr"), 5, 5, {"P.x", "P.y", "P.z"}, 1.5f);
+  write_raw(at("bare.exr"), 5, 5, {"Px", "Py", "Pz", "Nx", "Ny", "Nz"}, 2.5f);
+  auto lower = gv::read_geometry_image(at("lower.exr"));
+  EXPECT_EQ(lower.position[7], Eigen::Vector3f(1.5f, 1.5f, 1.5f));
+  auto bare = gv::read_geometry_image(at("bare.exr"));
+  EXPECT_EQ(bare.position[7], Eigen::Vector3f(2.5f, 2.5f, 2.5f));
+  EXPECT_EQ(bare.normal.size(), 25u);
+}
+
+TEST_F(GeometryImageFile, BadFiles) {
+  EXPECT_EQ(error_of(at("missing.exr")), "no such file");
+  std::ofstream(at("empty.exr")).close();
+  EXPECT_EQ(error_of(at("empty.exr")), "empty file");
+
+  gv::write_geometry_image(ellipsoid(33), at("whole.exr"));
+  auto bytes = read_bytes(at("whole.exr"));
+  std::ofstream(at("truncated.exr"), std::ios::binary).write(bytes.data(), bytes.size() / 2);
+  EXPECT_NE(error_of(at("truncated.exr")), "");
+  std::ofstream(at("header-only.exr"), std::ios::binary).write(bytes.data(), 40);
+  EXPECT_NE(error_of(at("header-only.exr")), "");
+
+  std::ofstream(at("text.exr")) << "not an image at all\n";
+  EXPECT_NE(error_of(at("text.exr")), "");
+  write_raw(at("image.png"), 5, 5, {"R", "G", "B"}, 0.5f);
+  EXPECT_EQ(error_of(at("image.png")).rfind("not an OpenEXR file", 0), 0u);
+
+  write_raw(at("wide.exr"), 7, 5, {"P.X", "P.Y", "P.Z"}, 0.f);
+  EXPECT_EQ(error_of(at("wide.exr")).rfind("not square", 0), 0u);
+  write_raw(at("even.exr"), 4, 4, {"P.X", "P.Y", "P.Z"}, 0.f);
+  EXPECT_NE(error_of(at("even.exr")).find("odd"), std::string::npos);
+  write_raw(at("colour.exr"), 5, 5, {"R", "G", "B"}, 0.f);
+  EXPECT_EQ(error_of(at("colour.exr")), "no position channels (P.X P.Y P.Z)");
+  write_raw(at("nan.exr"), 5, 5, {"P.X", "P.Y", "P.Z"}, std::nanf(""));
+  EXPECT_EQ(error_of(at("nan.exr")), "position at row 0, column 0 is not finite");
+  EXPECT_NE(error_of(dir.string()), "");
+}
+
+TEST_F(GeometryImageFile, WriterRefusesWhatItCannotWrite) {
+  gv::GeometryImage g;
+  EXPECT_THROW(gv::write_geometry_image(g, at("zero.exr")), gv::Error);
+  auto h = ellipsoid(5);
+  h.colour.pop_back();
+  EXPECT_THROW(gv::write_geometry_image(h, at("short.exr")), gv::Error);
+  EXPECT_THROW(gv::write_geometry_image(ellipsoid(5), at("no-such-folder/a.exr")), gv::Error);
+  EXPECT_TRUE(fs::is_empty(dir));
+}
+
+} // namespace
