@@ -1,0 +1,133 @@
+#include "tools/gv-sphmap/sphmap.h"
+
+#include "libshared/error.h"
+#include "libshared/progress.h"
+#include "tools/gv-sphmap/density.h"
+#include "tools/gv-sphmap/kernel.h"
+#include "tools/gv-sphmap/progressive_mesh.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace gv::sphmap {
+namespace {
+
+std::string count(long n, const std::string& what) {
+  return std::to_string(n) + " " + what + (n == 1 ? "" : "s");
+}
+
+// A regular tetrahedron, its corners assigned so that the base faces turn outwards.
+void place_tetrahedron(const ProgressiveMesh& pm, std::vector<Vec3>& sphere) {
+  const double r = 1.0 / std::sqrt(3.0);
+  const Vec3 corner[4] = {{r, r, r}, {r, -r, -r}, {-r, r, -r}, {-r, -r, r}};
+  Triangle t = pm.base_triangles.front();
+  int apex = -1;
+  for (auto& u : pm.base_triangles)
+    for (int v : u)
+      if (v != t[0] && v != t[1] && v != t[2]) apex = v;
+  sphere[t[0]] = corner[0];
+  sphere[t[1]] = corner[1];
+  sphere[t[2]] = corner[2];
+  sphere[apex] = corner[3];
+  if (orientation(sphere[t[0]], sphere[t[1]], sphere[t[2]]) < 0) std::swap(sphere[t[1]], sphere[t[2]]);
+}
+
+class Refinement {
+public:
+  Refinement(const Mesh& mesh, const ProgressiveMesh& pm)
+      : pm_(pm), triangles_(mesh.n_faces()), alive_(mesh.n_faces(), false), sphere_(mesh.n_vertices()) {
+    for (std::size_t k = 0; k < pm.base_faces.size(); ++k) {
+      triangles_[pm.base_faces[k]] = pm.base_triangles[k];
+      alive_[pm.base_faces[k]] = true;
+    }
+    place_tetrahedron(pm, sphere_);
+  }
+
+  // Undoes collapse k and places the vertex it brings back.
+  void split(std::size_t k) {
+    const VertexSplit& s = pm_.splits[k];
+    ring_.clear();
+    auto add_to_ring = [&](const Triangle& t) {
+      for (int c = 0; c < 3; ++c)
+        if (t[c] == s.v0) ring_.emplace_back(sphere_[t[(c + 1) % 3]], sphere_[t[(c + 2) % 3]]);
+    };
+    for (int m = s.first_moved; m < s.first_moved + s.moved; ++m) {
+      Triangle& t = triangles_[pm_.moved_faces[m]];
+      std::replace(t.begin(), t.end(), s.v1, s.v0);
+      add_to_ring(t);
+    }
+    for (int j = 0; j < 2; ++j) {
+      triangles_[s.faces[j]] = s.triangles[j];
+      alive_[s.faces[j]] = true;
+      add_to_ring(s.triangles[j]);
+    }
+    sphere_[s.v0] = split_position(sphere_[s.v1], ring_);
+  }
+
+  std::vector<Triangle> faces() const {
+    std::vector<Triangle> out;
+    for (std::size_t f = 0; f < triangles_.size(); ++f)
+      if (alive_[f]) out.push_back(triangles_[f]);
+    return out;
+  }
+
+  std::vector<Vec3>& sphere() { return sphere_; }
+
+private:
+  const ProgressiveMesh& pm_;
+  std::vector<Triangle> triangles_;
+  std::vector<bool> alive_;
+  std::vector<Vec3> sphere_;
+  std::vector<RingEdge> ring_;
+};
+
+// Refinement must rebuild the input's faces exactly: a check that the progressive mesh was recorded whole.
+void check_faces(const Mesh& mesh, const std::vector<Triangle>& faces) {
+  if (faces.size() != mesh.n_faces()) throw Error("", "refinement lost faces");
+  for (auto f : mesh.faces()) {
+    Triangle t{};
+    int k = 0;
+    for (auto v : mesh.fv_range(f)) t[k++] = v.idx();
+    const Triangle& u = faces[f.idx()];
+    bool same = false;
+    for (int r = 0; r < 3; ++r) same |= u[r] == t[0] && u[(r + 1) % 3] == t[1] && u[(r + 2) % 3] == t[2];
+    if (!same) throw Error("", "refinement rebuilt face " + std::to_string(f.idx()) + " differently");
+  }
+}
+
+} // namespace
+
+std::string topology_problem(const MeshTopology& topology) {
+  std::vector<std::string> problems;
+  if (topology.non_manifold_edges > 0) problems.push_back(count(topology.non_manifold_edges, "non-manifold edge"));
+  if (topology.non_manifold_vertices > 0) problems.push_back(count(topology.non_manifold_vertices, "non-manifold vertex"));
+  if (topology.components != 1) problems.push_back(count(topology.components, "component"));
+  if (topology.boundary_loops > 0) problems.push_back(count(topology.boundary_loops, "boundary loop"));
+  if (topology.manifold() && topology.genus != 0) problems.push_back("genus " + std::to_string(topology.genus));
+  std::string out;
+  for (auto& p : problems) out += (out.empty() ? "" : ", ") + p;
+  return out.empty() ? out : "not a closed genus-0 surface: " + out;
+}
+
+std::vector<Vec3> spherical_map(const Mesh& mesh, const SphmapOptions& options) {
+  ProgressiveMesh pm = simplify_to_tetrahedron(mesh);
+  Refinement refinement(mesh, pm);
+  DensityOptions level{options.level_sweeps, options.epsilon};
+  std::size_t vertices = 4;
+  double next_level = 4 * options.growth;
+  Progress progress("sphere", pm.splits.size());
+  for (std::size_t k = pm.splits.size(); k-- > 0;) {
+    refinement.split(k);
+    progress.step();
+    if (++vertices >= next_level && k > 0) {
+      optimise_density(refinement.faces(), refinement.sphere(), level);
+      next_level = vertices * options.growth;
+    }
+  }
+  std::vector<Triangle> faces = refinement.faces();
+  check_faces(mesh, faces);
+  optimise_density(faces, refinement.sphere(), DensityOptions{options.final_sweeps, options.epsilon});
+  return std::move(refinement.sphere());
+}
+
+} // namespace gv::sphmap

@@ -1,0 +1,31 @@
+#pragma once
+// gv-sphmap's stage (the paper's §3.2 after Praun & Hoppe 2003): a bijective map of a closed genus-0
+// mesh onto the unit sphere with a uniform vertex sampling density. Simplify to a tetrahedron, put the
+// tetrahedron on the sphere, undo the collapses one vertex split at a time with each new vertex inside
+// the spherical kernel of its 1-ring, and optimise the density energy (Eq. 2, D0 = 1) every time the
+// mesh has grown by `growth` and once more at full resolution.
+#include "libshared/mesh.h"
+#include "libshared/mesh_topology.h"
+#include "tools/gv-sphmap/spherical_triangle.h"
+
+#include <string>
+#include <vector>
+
+namespace gv::sphmap {
+
+struct SphmapOptions {
+  double growth = 1.5;     // optimise whenever the vertex count has grown by this factor
+  int level_sweeps = 5;    // optimisation sweeps at each of those levels
+  int final_sweeps = 100;  // and at full resolution
+  double epsilon = 1e-4;   // a sweep in which no vertex moves further than this ends the optimisation
+};
+
+// Empty when the mesh can be mapped, else why not, with the numbers: "genus 2", "3 boundary loops",
+// "2 components", "4 non-manifold edges".
+std::string topology_problem(const MeshTopology& topology);
+
+// #V unit vectors, one per vertex of a closed, manifold, genus-0 mesh (see topology_problem). Throws
+// gv::Error (no file) when the mesh defeats it.
+std::vector<Vec3> spherical_map(const Mesh& mesh, const SphmapOptions& options = {});
+
+} // namespace gv::sphmap
