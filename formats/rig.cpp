@@ -214,8 +214,10 @@ void check_camera(const Camera& c, const std::string& file) {
     throw Error(file, who + "K is not upper triangular with K(2,2) = 1");
   if (!c.dist.allFinite()) throw Error(file, who + "dist is not finite");
   if (!c.R.allFinite()) throw Error(file, who + "R is not finite");
+  // Calibrations printed with 6 decimals (the Tsinghua dome's) or from single precision (Middlebury's)
+  // are rotations only to about 2e-6; a wrong matrix is off by far more.
   const double off = (c.R.transpose() * c.R - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff();
-  if (off > 1e-6 || c.R.determinant() < 0) {
+  if (off > 1e-5 || c.R.determinant() < 0) {
     std::ostringstream why;
     why << who << "R is not a rotation (max |RᵀR − I| = " << off << ", det = " << c.R.determinant() << ")";
     throw Error(file, why.str());

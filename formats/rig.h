@@ -23,7 +23,7 @@ struct Rig {
 
 // cameras.yaml: `cameras` is a sequence of maps with name, width, height, K, dist, R, t; `up`, `floor`
 // and `units` are optional. Every value is checked (finite K with positive focal lengths, R a rotation
-// to 1e-6, positive sizes, unique names): gv::Error(path, reason) otherwise.
+// to 1e-5, positive sizes, unique names): gv::Error(path, reason) otherwise.
 Rig read_rig(const std::string& path);
 // Writes atomically; provenance in a comment. Byte-stable for the same rig.
 void write_rig(const Rig& rig, const std::string& path);

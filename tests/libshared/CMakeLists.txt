@@ -3,3 +3,4 @@ gv_add_unit_test(test_libshared SOURCES
   cli_test.cpp
   point_mesh_distance_test.cpp
 )
+gv_add_unit_test(test_camera SOURCES camera_test.cpp LIBS opencv_core opencv_calib3d)
