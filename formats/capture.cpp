@@ -5,10 +5,22 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+extern "C" {
+#include <libavcodec/avcodec.h>
+#include <libavformat/avformat.h>
+#include <libavutil/imgutils.h>
+#include <libswscale/swscale.h>
+}
+
 #include <algorithm>
+#include <array>
+#include <cstdint>
 #include <cerrno>
 #include <cstring>
 #include <fstream>
+#include <map>
+#include <memory>
+#include <mutex>
 
 namespace fs = std::filesystem;
 
@@ -29,9 +41,44 @@ bool is_png(const std::vector<unsigned char>& bytes) {
   return bytes.size() >= 8 && std::memcmp(bytes.data(), signature, 8) == 0;
 }
 
+uint32_t crc32(const unsigned char* data, size_t size) {
+  static const auto table = [] {
+    std::array<uint32_t, 256> t{};
+    for (uint32_t n = 0; n < 256; ++n) {
+      uint32_t c = n;
+      for (int k = 0; k < 8; ++k) c = c & 1 ? 0xedb88320u ^ (c >> 1) : c >> 1;
+      t[n] = c;
+    }
+    return t;
+  }();
+  uint32_t c = 0xffffffffu;
+  for (size_t i = 0; i < size; ++i) c = table[(c ^ data[i]) & 0xff] ^ (c >> 8);
+  return c ^ 0xffffffffu;
+}
+
+// Every chunk whole and with its CRC, up to IEND. libpng prints its complaints about a damaged file on
+// stderr before OpenCV sees them, so damage is found here first.
+bool png_intact(const std::vector<unsigned char>& bytes) {
+  size_t at = 8;
+  while (at + 12 <= bytes.size()) {
+    const unsigned char* p = bytes.data() + at;
+    const size_t length = (size_t(p[0]) << 24) | (size_t(p[1]) << 16) | (size_t(p[2]) << 8) | p[3];
+    if (length > bytes.size() - at - 12) return false;
+    const uint32_t stored = (uint32_t(p[8 + length]) << 24) | (uint32_t(p[9 + length]) << 16) |
+                            (uint32_t(p[10 + length]) << 8) | p[11 + length];
+    if (crc32(p + 4, length + 4) != stored) return false;
+    if (std::memcmp(p + 4, "IEND", 4) == 0) return true;
+    at += length + 12;
+  }
+  return false;
+}
+
+} // namespace
+
 cv::Mat read_png(const fs::path& path, int flags) {
   const std::vector<unsigned char> bytes = read_bytes(path);
   if (!is_png(bytes)) throw Error(path.string(), "not a PNG file");
+  if (!png_intact(bytes)) throw Error(path.string(), "corrupt or truncated PNG");
   cv::Mat image;
   try {
     image = cv::imdecode(bytes, flags);
@@ -42,6 +89,8 @@ cv::Mat read_png(const fs::path& path, int flags) {
   return image;
 }
 
+namespace {
+
 void check_size(const cv::Mat& image, const Camera& camera, const fs::path& path) {
   if (image.cols != camera.width || image.rows != camera.height)
     throw Error(path.string(), "image is " + std::to_string(image.cols) + "×" + std::to_string(image.rows) +
@@ -49,9 +98,167 @@ void check_size(const cv::Mat& image, const Camera& camera, const fs::path& path
                                    std::to_string(camera.height));
 }
 
+const char* const video_extensions[] = {".avi", ".mkv", ".mp4"};
+
+std::string av_reason(int code) {
+  char text[AV_ERROR_MAX_STRING_SIZE] = {};
+  av_strerror(code, text, sizeof text);
+  return text;
+}
+
+// One camera's video, decoded in order. Reading frame F after frame F-1 costs one frame; going back
+// reopens the file, which is what a per-frame tool reading one frame pays anyway.
+class VideoReader {
+public:
+  explicit VideoReader(fs::path path) : path_(std::move(path)) {
+    try {
+      open();
+    } catch (...) {
+      close();
+      throw;
+    }
+  }
+  ~VideoReader() { close(); }
+  VideoReader(const VideoReader&) = delete;
+  VideoReader& operator=(const VideoReader&) = delete;
+
+  int frame_count() {
+    const AVStream* s = format_->streams[stream_];
+    if (s->nb_frames > 0) return int(s->nb_frames);
+    // Containers such as Matroska do not store the count: count the stream's packets.
+    reopen();
+    int count = 0;
+    while (av_read_frame(format_, packet_) >= 0) {
+      if (packet_->stream_index == stream_) ++count;
+      av_packet_unref(packet_);
+    }
+    reopen();
+    return count;
+  }
+
+  cv::Mat read(int frame) {
+    if (frame < next_) reopen();
+    while (next_ <= frame) {
+      if (!decode_next()) throw Error(path_.string(), "no frame " + std::to_string(frame) + " (the video has " +
+                                                          std::to_string(next_) + ")");
+      ++next_;
+    }
+    return last_.clone();
+  }
+
+private:
+  [[noreturn]] void fail(const std::string& reason) const { throw Error(path_.string(), reason); }
+
+  void open() {
+    if (int e = avformat_open_input(&format_, path_.c_str(), nullptr, nullptr); e < 0)
+      fail("cannot open video: " + av_reason(e));
+    if (int e = avformat_find_stream_info(format_, nullptr); e < 0) fail("corrupt video: " + av_reason(e));
+    const AVCodec* codec = nullptr;
+    stream_ = av_find_best_stream(format_, AVMEDIA_TYPE_VIDEO, -1, -1, &codec, 0);
+    if (stream_ < 0 || !codec) fail("no video stream that libav can decode");
+    codec_ = avcodec_alloc_context3(codec);
+    packet_ = av_packet_alloc();
+    decoded_ = av_frame_alloc();
+    if (!codec_ || !packet_ || !decoded_) fail("out of memory");
+    avcodec_parameters_to_context(codec_, format_->streams[stream_]->codecpar);
+    codec_->thread_count = 1; // frame threading would make the decoder's output order depend on timing
+    if (int e = avcodec_open2(codec_, codec, nullptr); e < 0) fail("cannot decode video: " + av_reason(e));
+    next_ = 0;
+    at_end_ = false;
+  }
+
+  void close() {
+    sws_freeContext(scale_);
+    scale_ = nullptr;
+    av_frame_free(&decoded_);
+    av_packet_free(&packet_);
+    avcodec_free_context(&codec_);
+    avformat_close_input(&format_);
+  }
+
+  void reopen() {
+    close();
+    open();
+  }
+
+  bool decode_next() {
+    for (;;) {
+      const int got = avcodec_receive_frame(codec_, decoded_);
+      if (got == 0) {
+        convert();
+        return true;
+      }
+      if (got == AVERROR_EOF) return false;
+      if (got != AVERROR(EAGAIN)) fail("corrupt video: " + av_reason(got));
+      if (at_end_) return false;
+      const int read = av_read_frame(format_, packet_);
+      if (read == AVERROR_EOF) {
+        at_end_ = true;
+        avcodec_send_packet(codec_, nullptr);
+        continue;
+      }
+      if (read < 0) fail("corrupt video: " + av_reason(read));
+      if (packet_->stream_index == stream_) {
+        const int sent = avcodec_send_packet(codec_, packet_);
+        av_packet_unref(packet_);
+        if (sent < 0 && sent != AVERROR(EAGAIN)) fail("corrupt video: " + av_reason(sent));
+      } else {
+        av_packet_unref(packet_);
+      }
+    }
+  }
+
+  void convert() {
+    const int w = decoded_->width, h = decoded_->height;
+    scale_ = sws_getCachedContext(scale_, w, h, AVPixelFormat(decoded_->format), w, h, AV_PIX_FMT_BGR24,
+                                  SWS_BICUBIC | SWS_ACCURATE_RND | SWS_BITEXACT, nullptr, nullptr, nullptr);
+    if (!scale_) fail("cannot convert the video's pixel format");
+    last_.create(h, w, CV_8UC3);
+    uint8_t* planes[4] = {last_.data, nullptr, nullptr, nullptr};
+    int strides[4] = {int(last_.step[0]), 0, 0, 0};
+    sws_scale(scale_, decoded_->data, decoded_->linesize, 0, h, planes, strides);
+    av_frame_unref(decoded_);
+  }
+
+  fs::path path_;
+  AVFormatContext* format_ = nullptr;
+  AVCodecContext* codec_ = nullptr;
+  AVPacket* packet_ = nullptr;
+  AVFrame* decoded_ = nullptr;
+  SwsContext* scale_ = nullptr;
+  int stream_ = -1;
+  int next_ = 0;
+  bool at_end_ = false;
+  cv::Mat last_;
+};
+
 } // namespace
 
-Capture::Capture(fs::path dir) : dir_(std::move(dir)) {
+struct Capture::Videos {
+  std::mutex lock;
+  std::map<fs::path, std::unique_ptr<VideoReader>> open;
+
+  // Runs fn on the open reader of a video; a reader that failed is dropped, so that the next call
+  // starts afresh instead of using a half-closed decoder.
+  template <class Fn>
+  auto with(const fs::path& path, Fn fn) {
+    std::lock_guard<std::mutex> hold(lock);
+    auto& reader = open[path];
+    try {
+      if (!reader) {
+        // libav reports problems on stderr by itself; a gv tool says what is wrong in one line.
+        av_log_set_level(AV_LOG_QUIET);
+        reader = std::make_unique<VideoReader>(path);
+      }
+      return fn(*reader);
+    } catch (...) {
+      open.erase(path);
+      throw;
+    }
+  }
+};
+
+Capture::Capture(fs::path dir) : dir_(std::move(dir)), videos_(std::make_shared<Videos>()) {
   std::error_code ec;
   if (!fs::is_directory(dir_, ec)) throw Error(dir_.string(), "not a capture folder");
   rig_ = read_rig((dir_ / "cameras.yaml").string());
@@ -61,10 +268,12 @@ std::vector<std::string> Capture::motions() const {
   std::vector<std::string> found;
   std::error_code ec;
   for (const auto& entry : fs::directory_iterator(dir_, ec)) {
-    if (!entry.is_directory(ec) || entry.path().filename().string().starts_with(".")) continue;
-    for (const Camera& c : rig_.cameras)
-      if (fs::is_directory(entry.path() / c.name, ec)) {
-        found.push_back(entry.path().filename().string());
+    const std::string motion = entry.path().filename().string();
+    if (!entry.is_directory(ec) || motion.starts_with(".")) continue;
+    for (int c = 0; c < int(rig_.cameras.size()); ++c)
+      if (fs::is_directory(entry.path() / rig_.cameras[c].name, ec) || !video_path(motion, c).empty() ||
+          fs::is_directory(entry.path() / "mask" / rig_.cameras[c].name, ec)) {
+        found.push_back(motion);
         break;
       }
   }
@@ -72,10 +281,26 @@ std::vector<std::string> Capture::motions() const {
   return found;
 }
 
-int Capture::frame_count(const std::string& motion) const {
-  const fs::path folder = dir_ / motion / rig_.cameras.at(0).name;
+fs::path Capture::video_path(const std::string& motion, int camera) const {
   std::error_code ec;
-  if (!fs::is_directory(folder, ec)) throw Error(folder.string(), "no frames of camera " + rig_.cameras[0].name);
+  for (const char* extension : video_extensions) {
+    fs::path path = dir_ / motion / (rig_.cameras.at(camera).name + extension);
+    if (fs::is_regular_file(path, ec)) return path;
+  }
+  return {};
+}
+
+int Capture::frame_count(const std::string& motion) const {
+  fs::path folder = dir_ / motion / rig_.cameras.at(0).name;
+  std::error_code ec;
+  if (!fs::is_directory(folder, ec)) {
+    const fs::path video = video_path(motion, 0);
+    if (!video.empty()) return videos_->with(video, [](VideoReader& r) { return r.frame_count(); });
+    // A capture of silhouettes only (the MIT set's).
+    folder = dir_ / motion / "mask" / rig_.cameras[0].name;
+    if (!fs::is_directory(folder, ec))
+      throw Error((dir_ / motion).string(), "no frames, video or masks of camera " + rig_.cameras[0].name);
+  }
   int count = 0;
   while (fs::exists(folder / (frame_name(count) + ".png"), ec)) ++count;
   if (count == 0) throw Error(folder.string(), "no frame " + frame_name(0) + ".png");
@@ -83,7 +308,11 @@ int Capture::frame_count(const std::string& motion) const {
 }
 
 fs::path Capture::image_path(const std::string& motion, int camera, int frame) const {
-  return dir_ / motion / rig_.cameras.at(camera).name / (frame_name(frame) + ".png");
+  const fs::path folder = dir_ / motion / rig_.cameras.at(camera).name;
+  std::error_code ec;
+  if (!fs::is_directory(folder, ec))
+    if (fs::path video = video_path(motion, camera); !video.empty()) return video;
+  return folder / (frame_name(frame) + ".png");
 }
 
 fs::path Capture::mask_path(const std::string& motion, int camera, int frame) const {
@@ -91,15 +320,19 @@ fs::path Capture::mask_path(const std::string& motion, int camera, int frame) co
 }
 
 cv::Mat Capture::image(const std::string& motion, int camera, int frame) const {
+  if (frame < 0) throw Error((dir_ / motion).string(), "frame " + std::to_string(frame) + " is negative");
   const fs::path path = image_path(motion, camera, frame);
   std::error_code ec;
   if (!fs::exists(path, ec)) throw Error(path.string(), "no such frame");
-  cv::Mat image = read_png(path, cv::IMREAD_COLOR);
+  cv::Mat image = path.extension() == ".png"
+                      ? read_png(path, cv::IMREAD_COLOR)
+                      : videos_->with(path, [&](VideoReader& r) { return r.read(frame); });
   check_size(image, rig_.cameras[camera], path);
   return image;
 }
 
 cv::Mat Capture::mask(const std::string& motion, int camera, int frame) const {
+  if (frame < 0) throw Error((dir_ / motion).string(), "frame " + std::to_string(frame) + " is negative");
   const fs::path path = mask_path(motion, camera, frame);
   std::error_code ec;
   if (!fs::exists(path, ec)) throw Error(path.string(), "no such mask");

@@ -9,6 +9,7 @@
 #include <opencv2/core.hpp>
 
 #include <filesystem>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -21,9 +22,10 @@ public:
 
   const std::filesystem::path& dir() const { return dir_; }
   const Rig& rig() const { return rig_; }
-  // Motions present (folders holding a folder or video per camera), sorted.
+  // Motions present (folders holding a camera's folder, video or masks), sorted.
   std::vector<std::string> motions() const;
-  // Number of frames of a motion (from the first camera's sequence or video); throws when unknown.
+  // Number of frames of a motion (from the first camera's sequence, video, or else masks); throws when
+  // unknown.
   int frame_count(const std::string& motion) const;
 
   // 8-bit BGR image of a camera at a frame, checked against the camera's size.
@@ -31,6 +33,7 @@ public:
   // 8-bit single-channel mask (0 or 255 after thresholding at 128), checked against the camera's size.
   cv::Mat mask(const std::string& motion, int camera, int frame) const;
 
+  // The frame's PNG, or the camera's video file when the motion has no PNG sequence for it.
   std::filesystem::path image_path(const std::string& motion, int camera, int frame) const;
   std::filesystem::path mask_path(const std::string& motion, int camera, int frame) const;
 
@@ -38,8 +41,18 @@ public:
   static std::string frame_name(int frame);
 
 private:
+  struct Videos;
+  // DIR/<motion>/<camera>.{avi,mkv,mp4}, or empty when there is none.
+  std::filesystem::path video_path(const std::string& motion, int camera) const;
+
   std::filesystem::path dir_;
   Rig rig_;
+  std::shared_ptr<Videos> videos_; // open decoders, shared by copies
+
 };
+
+// An 8-bit PNG read with cv::imdecode flags (cv::IMREAD_COLOR, cv::IMREAD_GRAYSCALE); gv::Error(path, ...)
+// when it is missing, empty, not a PNG, truncated or corrupt, with nothing printed on stderr.
+cv::Mat read_png(const std::filesystem::path& path, int flags);
 
 } // namespace gv
