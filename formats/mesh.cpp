@@ -1,7 +1,8 @@
-// PLY is read and written here byte by byte, OBJ and OFF are read through OpenMesh. OpenMesh 9's PLY
-// reader stores positions in single precision and its writer cannot name the components of a Vec3d
-// property (sx sy sz), and it prints to omerr and may crash on a malformed body; a PLY reader of our own
-// keeps positions exact, checks every count against the bytes present, and reports one reason.
+// The files are parsed here and OpenMesh holds the result. OpenMesh 9's PLY, OBJ and OFF readers store
+// positions in single precision (the marching-cubes slivers of ../shared/data lose their shape), its PLY
+// writer cannot name the components of a Vec3d property (sx sy sz), and it prints to omerr and may crash
+// on a malformed body. Readers of our own keep positions exact, check every count against the bytes
+// present and report one reason; OpenMesh still decides which face lists it can hold.
 #include "formats/mesh.h"
 
 #include "libshared/atomic_output.h"
@@ -9,7 +10,6 @@
 #include "libshared/error.h"
 #include "libshared/mesh_topology.h"
 
-#include <OpenMesh/Core/IO/MeshIO.hh>
 #include <OpenMesh/Core/System/omstream.hh>
 
 #include <algorithm>
@@ -371,49 +371,83 @@ void silence_openmesh() {
   done = true;
 }
 
-// OBJ and OFF: OpenMesh's readers, after a scan of the text for the indices OpenMesh would trust.
-RawMesh read_with_openmesh(const std::string& path, const std::string& data, bool off) {
-  if (data.find('\0') != std::string::npos) throw Error(path, std::string("not an ") + (off ? "OFF" : "OBJ") + " file" + sniff(data));
-  if (off && data.rfind("OFF", 0) != 0 && data.rfind("NOFF", 0) != 0 && data.rfind("COFF", 0) != 0)
-    throw Error(path, "not an OFF file (no OFF header)" + sniff(data));
-  if (!off) {
-    std::istringstream lines(data);
-    std::string line;
-    long long vertices = 0, line_number = 0;
-    while (std::getline(lines, line)) {
-      ++line_number;
-      std::istringstream words(line);
-      std::string keyword;
-      words >> keyword;
-      if (keyword == "v") ++vertices;
-      if (keyword != "f") continue;
+// A number of an OBJ or OFF line, in double precision; `what` names the line for the message.
+double text_number(const std::string& path, std::istringstream& words, const std::string& what) {
+  std::string word;
+  if (!(words >> word)) throw Error(path, what + ": a number is missing");
+  try {
+    std::size_t used = 0;
+    double v = std::stod(word, &used);
+    if (used == word.size()) return v;
+  } catch (const std::exception&) {
+  }
+  throw Error(path, what + ": '" + word.substr(0, 40) + "' is not a number");
+}
+
+// OBJ: `v x y z`, `vn`, and `f a a/b a/b/c a//c ...` with 1-based or negative indices; the rest is skipped.
+RawMesh read_obj(const std::string& path, const std::string& data) {
+  if (data.find('\0') != std::string::npos) throw Error(path, "not an OBJ file" + sniff(data));
+  RawMesh mesh;
+  std::vector<OpenMesh::Vec3d> corner_normals;
+  std::istringstream lines(data);
+  std::string line;
+  std::vector<long long> ids;
+  long line_number = 0;
+  while (std::getline(lines, line)) {
+    ++line_number;
+    std::istringstream words(line);
+    std::string keyword;
+    words >> keyword;
+    std::string what = "line " + std::to_string(line_number);
+    if (keyword == "v" || keyword == "vn") {
+      OpenMesh::Vec3d p;
+      for (int k = 0; k < 3; ++k) p[k] = text_number(path, words, what);
+      (keyword == "v" ? mesh.points : corner_normals).push_back(p);
+    } else if (keyword == "f") {
+      ids.clear();
       std::string corner;
       while (words >> corner) {
         long long id = std::atoll(corner.c_str());
-        if (id < 0) id += vertices + 1;
-        if (id < 1 || id > vertices)
-          throw Error(path, "line " + std::to_string(line_number) + ": face indexes vertex " + corner +
-                                " but there are " + std::to_string(vertices) + " vertices so far");
+        if (id < 0) id += static_cast<long long>(mesh.points.size()) + 1;
+        if (id == 0) throw Error(path, what + ": '" + corner + "' is not a vertex index");
+        ids.push_back(id - 1);
       }
+      add_polygon(path, mesh, mesh.faces.size(), ids);
     }
   }
-  silence_openmesh();
-  Mesh om;
-  OpenMesh::IO::Options options = OpenMesh::IO::Options::VertexNormal | OpenMesh::IO::Options::VertexColor;
-  if (!OpenMesh::IO::read_mesh(om, path, options))
-    throw Error(path, std::string("OpenMesh cannot read this ") + (off ? "OFF" : "OBJ") + " file");
+  if (mesh.points.empty()) throw Error(path, "not an OBJ file (no vertices)" + sniff(data));
+  if (corner_normals.size() == mesh.points.size()) mesh.normals = corner_normals;
+  check_vertices(path, mesh);
+  return mesh;
+}
+
+// OFF: `OFF`, then `V F E`, V lines of x y z, F lines of `n i j k ...` (a colour after them is skipped).
+RawMesh read_off(const std::string& path, const std::string& data) {
+  std::istringstream words(data);
+  std::string magic;
+  words >> magic;
+  if (magic != "OFF") throw Error(path, "not an OFF file (no OFF header)" + sniff(data));
+  double v = text_number(path, words, "OFF counts"), f = text_number(path, words, "OFF counts");
+  text_number(path, words, "OFF counts");
+  if (v < 0 || f < 0 || v != std::floor(v) || f != std::floor(f) || v + f > static_cast<double>(data.size()))
+    throw Error(path, "OFF counts " + std::to_string(v) + " " + std::to_string(f) + " do not fit the file");
   RawMesh mesh;
-  for (auto v : om.vertices()) mesh.points.push_back(om.point(v));
-  for (auto f : om.faces()) {
-    std::array<int, 3> face{};
-    int k = 0;
-    for (auto v : om.fv_ccw_range(f)) face[k++] = v.idx();
-    mesh.faces.push_back(face);
+  mesh.points.resize(static_cast<std::size_t>(v));
+  for (std::size_t i = 0; i < mesh.points.size(); ++i)
+    for (int k = 0; k < 3; ++k) mesh.points[i][k] = text_number(path, words, vertex_name(i));
+  std::vector<long long> ids;
+  std::string line;
+  std::getline(words, line);
+  for (std::size_t i = 0; i < static_cast<std::size_t>(f); ++i) {
+    if (!std::getline(words, line)) throw Error(path, "truncated: the file ends before face " + std::to_string(i));
+    std::istringstream face(line);
+    std::string what = "face " + std::to_string(i);
+    double n = text_number(path, face, what);
+    if (n < 0 || n > 1e6) throw Error(path, what + ": absurd vertex count");
+    ids.resize(static_cast<std::size_t>(n));
+    for (auto& id : ids) id = static_cast<long long>(text_number(path, face, what));
+    add_polygon(path, mesh, i, ids);
   }
-  if (options.check(OpenMesh::IO::Options::VertexNormal))
-    for (auto v : om.vertices()) mesh.normals.push_back(om.normal(v));
-  if (options.check(OpenMesh::IO::Options::VertexColor))
-    for (auto v : om.vertices()) mesh.colours.push_back(om.color(v));
   check_vertices(path, mesh);
   return mesh;
 }
@@ -458,8 +492,8 @@ MeshContents RawMesh::contents() const {
 RawMesh read_raw_mesh(const std::string& path) {
   std::string data = read_file(path);
   std::string ext = lower_extension(path);
-  if (ext == ".obj") return read_with_openmesh(path, data, false);
-  if (ext == ".off") return read_with_openmesh(path, data, true);
+  if (ext == ".obj") return read_obj(path, data);
+  if (ext == ".off") return read_off(path, data);
   return read_ply(path, data);
 }
 
@@ -503,8 +537,16 @@ void write_mesh(const Mesh& mesh, const std::string& path, bool colours) {
   }
   std::vector<Mesh::FaceHandle> faces(mesh.faces().begin(), mesh.faces().end());
 
-  bool have_normals = false;
-  for (auto v : kept) have_normals = have_normals || mesh.normal(v).sqrnorm() > 0;
+  // A mesh built without update_normals() holds uninitialised normals, so they count as present only
+  // when each is a unit vector or zero (a vertex of degenerate faces) and one at least is a unit vector.
+  bool have_normals = false, bad_normal = false;
+  for (auto v : kept) {
+    double length2 = mesh.normal(v).sqrnorm();
+    bool unit = std::abs(length2 - 1) < 1e-6;
+    bad_normal = bad_normal || !(unit || length2 == 0);
+    have_normals = have_normals || unit;
+  }
+  have_normals = have_normals && !bad_normal;
   Mesh with_normals;
   const Mesh* normals = &mesh;
   if (!have_normals) {

@@ -36,8 +36,10 @@ RawMesh read_raw_mesh(const std::string& path);
 // none. `contents` (optional) says which were present.
 Mesh read_mesh(const std::string& path, MeshContents* contents = nullptr);
 
-// Writes binary PLY atomically: normals always (computed if the mesh has none), colours when `colours`,
-// and the "sphere"/"material" properties when the mesh has them. Byte-stable for the same mesh.
+// Writes binary PLY atomically: normals always, colours when `colours`, and the "sphere"/"material"
+// properties when the mesh has them. Byte-stable for the same mesh. OpenMesh leaves the normals of new
+// vertices uninitialised, so call update_normals() after building a mesh; normals that are visibly not
+// unit vectors (zero, NaN) are recomputed here.
 void write_mesh(const Mesh& mesh, const std::string& path, bool colours = true);
 
 } // namespace gv

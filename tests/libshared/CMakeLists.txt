@@ -4,3 +4,5 @@ gv_add_unit_test(test_libshared SOURCES
   point_mesh_distance_test.cpp
 )
 gv_add_unit_test(test_camera SOURCES camera_test.cpp LIBS opencv_core opencv_calib3d)
+gv_add_unit_test(test_mesh_topology SOURCES mesh_topology_test.cpp LIBS gv_format_mesh)
+add_dependencies(test_mesh_topology gv-testgen)

@@ -1,7 +1,9 @@
 # gv-testgen: generators of test inputs. Each generator is one source file here; add it to the list.
 add_executable(gv-testgen
   main.cpp
+  mesh.cpp
   registry.cpp
 )
 target_compile_options(gv-testgen PRIVATE ${GV_WARNINGS})
 target_link_libraries(gv-testgen PRIVATE gv_shared)
+target_link_libraries(gv-testgen PRIVATE gv_format_mesh)
