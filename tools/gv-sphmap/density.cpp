@@ -105,12 +105,12 @@ int optimise_density(const std::vector<Triangle>& faces, std::vector<Vec3>& sphe
         if (!(total > 0)) return;
         Vec3 target = mean / total;
         const Vec3 s = sphere[v];
-        for (double step = 1.0; step > 1.0 / 64; step *= 0.5) {
+        for (double step = 0.5; step > 1.0 / 128; step *= 0.5) {
           Vec3 p = (s + step * (target - s)).normalized();
           bool inside = true;
           for (int k = inc.offset[v]; k < inc.offset[v + 1] && inside; ++k) {
             auto [a, b] = opposite(faces[inc.incident[k]], v);
-            inside = orientation(p, sphere[a], sphere[b]) > 0;
+            inside = orientation(p, sphere[a], sphere[b]) > kMinOrientation;
           }
           if (inside) {
             if ((p - s).norm() > options.epsilon) moved_far.fetch_add(1, std::memory_order_relaxed);

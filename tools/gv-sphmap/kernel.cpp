@@ -7,7 +7,7 @@ namespace gv::sphmap {
 
 bool in_kernel(const Vec3& p, const std::vector<RingEdge>& ring) {
   for (auto& [a, b] : ring)
-    if (orientation(p, a, b) <= 0) return false;
+    if (!(orientation(p, a, b) > kMinOrientation)) return false;
   return true;
 }
 

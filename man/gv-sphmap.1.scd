@@ -1,0 +1,91 @@
+gv-sphmap(1)
+
+# NAME
+
+gv-sphmap - map a closed genus-0 mesh one-to-one onto the unit sphere
+
+# SYNOPSIS
+
+*gv-sphmap* [_options_] _MESH_ *-o* _SPHERE.ply_
+
+# DESCRIPTION
+
+*gv-sphmap* computes a bijective spherical parameterization of a closed, manifold, genus-0 triangle mesh
+after Praun & Hoppe (2003), as Starck, Miller & Hilton use it (§3.2): the mesh is simplified to a
+tetrahedron by quadric edge collapses (a progressive mesh), the tetrahedron is put on the unit sphere, and
+the collapses are undone one vertex split at a time, each new vertex placed inside the spherical kernel of
+its 1-ring so that no spherical triangle ever flips. Every time the mesh has grown by *--growth*, and once
+more at full resolution, the vertex positions are optimised towards a uniform sampling density on the
+sphere (the paper's Eqs. 1-3 with D0 = 1), each move kept inside the vertex's kernel.
+
+The output is the input mesh as binary PLY with the embedding attached as the per-vertex "sphere"
+property (sx sy sz), which *gv-remesh* reads. With *--sphere-only* it is an ordinary PLY whose vertices
+are the unit-sphere positions, for viewing.
+
+A mesh that is not closed, not manifold, not one component or not of genus 0 is refused with the numbers
+found ("genus 1", "2 boundary loops", "2 components"). *--repair* keeps the largest component and closes
+holes of at most *--max-hole* edges with a fan, and says what it changed.
+
+The result does not depend on *--threads*: vertices are moved colour by colour of a vertex colouring.
+
+# OPTIONS
+
+*-o, --output* _FILE_
+	The output PLY (required).
+
+*--sphere-only*
+	Write the embedding as the mesh's positions instead of as the "sphere" property.
+
+*--repair*
+	Keep the component with the most faces and close small holes before mapping.
+
+*--max-hole* _N_
+	With *--repair*, close holes of at most _N_ edges (default 64).
+
+*--growth* _F_
+	Optimise the density whenever the number of vertices has grown by the factor _F_ (default 1.5).
+
+*--level-sweeps* _N_
+	Density sweeps at each of those levels (default 5).
+
+*--final-sweeps* _N_
+	Density sweeps at full resolution (default 100).
+
+*--epsilon* _E_
+	A sweep in which no vertex moves further than _E_ on the unit sphere ends the optimisation
+	(default 1e-4, the paper's value).
+
+*-q, --quiet*, *-v, --verbose*, *--threads* _N_, *--stats* _FILE_, *-h, --help*, *--version*
+	The options every gv tool shares. *--stats* writes the timings and the map's quality: flipped
+	faces, signed area over 4π, the spread of the sampling density (max/min and coefficient of
+	variation) and the L2 stretch (Sander et al., 1 is ideal).
+
+# EXIT STATUS
+
+*0*
+	The map was written.
+
+*1*
+	The input could not be read or is not a closed genus-0 surface; nothing was written.
+
+*2*
+	Bad usage.
+
+# EXAMPLES
+
+Map one frame's mesh and look at the embedding:
+
+```
+gv-sphmap mesh.ply -o sphere.ply
+gv-sphmap --sphere-only mesh.ply -o embedding.ply
+```
+
+Map a scan with a small hole and a speck of noise:
+
+```
+gv-sphmap --repair scan.obj -o sphere.ply
+```
+
+# SEE ALSO
+
+*gv-mc*(1), *gv-remesh*(1), *gv-info*(1)
