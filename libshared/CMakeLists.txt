@@ -3,7 +3,9 @@ add_library(gv_shared STATIC
   camera.cpp
   cli.cpp
   error.cpp
+  geometry_image_normals.cpp
   mesh_topology.cpp
+  octahedral.cpp
   point_mesh_distance.cpp
   progress.cpp
   stats.cpp

@@ -2,8 +2,9 @@
 // The octahedral layout of a geometry image (Praun & Hoppe 2003), N×N pixels with N = 2^k + 1 (or the
 // paper's 255). Pixel (row, col) has (u, v) = (−1 + 2·col/(N−1), −1 + 2·row/(N−1)) in [−1, 1]²; the
 // unfolded octahedron puts +Z at the centre, −Z at the four corners and the equator on the inner
-// diamond |u| + |v| = 1. Each border folds onto itself about its midpoint: G[0][k] = G[0][N−1−k],
-// G[N−1][k] = G[N−1][N−1−k], G[k][0] = G[N−1−k][0], G[k][N−1] = G[N−1−k][N−1], all corners equal.
+// diamond |u| + |v| = 1, with +X towards +u and +Y towards +v. Each border folds onto itself about its
+// midpoint: G[0][k] = G[0][N−1−k], G[N−1][k] = G[N−1][N−1−k], G[k][0] = G[N−1−k][0],
+// G[k][N−1] = G[N−1−k][N−1], all corners equal.
 #include <Eigen/Core>
 
 #include <array>

@@ -6,3 +6,4 @@ gv_add_unit_test(test_libshared SOURCES
 gv_add_unit_test(test_camera SOURCES camera_test.cpp LIBS opencv_core opencv_calib3d)
 gv_add_unit_test(test_mesh_topology SOURCES mesh_topology_test.cpp LIBS gv_format_mesh)
 add_dependencies(test_mesh_topology gv-testgen)
+gv_add_unit_test(test_octahedral SOURCES octahedral_test.cpp geometry_image_normals_test.cpp)
