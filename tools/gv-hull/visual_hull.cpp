@@ -1,0 +1,245 @@
+#include "tools/gv-hull/visual_hull.h"
+
+#include "libshared/error.h"
+#include "libshared/parallel_for.h"
+
+#include <opencv2/imgproc.hpp>
+
+#include <algorithm>
+#include <cmath>
+
+namespace gv {
+namespace {
+
+// One camera's silhouette with a summed-area table, so that "how much of this rectangle is person" costs
+// four look-ups whatever its size.
+struct View {
+  const Camera* camera;
+  cv::Mat inside; // 8-bit, 1 = person
+  cv::Mat sum;    // CV_32S, (h+1)×(w+1)
+
+  long count(int x0, int y0, int x1, int y1) const { // [x0, x1) × [y0, y1), inside the image
+    return sum.at<int>(y1, x1) - sum.at<int>(y0, x1) - sum.at<int>(y1, x0) + sum.at<int>(y0, x0);
+  }
+};
+
+// What a view says of a point, or of every point of a box. NoAccept: some points rejected, the others
+// without a vote (a box partly outside the image over background).
+enum class Vote { Reject, Accept, None, Mixed, NoAccept };
+
+// The bounding rectangle of the projected corners (one pixel larger, for lens curvature) contains the
+// projection of the box for the small cells it is used on.
+Vote box_vote(const View& v, const Eigen::AlignedBox3d& box, bool outside_rejects) {
+  const Camera& c = *v.camera;
+  double x0 = 1e300, y0 = 1e300, x1 = -1e300, y1 = -1e300;
+  int behind = 0;
+  for (int i = 0; i < 8; ++i) {
+    Eigen::Vector3d corner = box.corner(static_cast<Eigen::AlignedBox3d::CornerType>(i));
+    if (c.to_camera(corner).z() <= 1e-9) {
+      ++behind;
+      continue;
+    }
+    Eigen::Vector2d p = c.project(corner);
+    x0 = std::min(x0, p.x()), x1 = std::max(x1, p.x());
+    y0 = std::min(y0, p.y()), y1 = std::max(y1, p.y());
+  }
+  const Vote outside = outside_rejects ? Vote::Reject : Vote::None;
+  if (behind == 8) return outside;
+  if (behind > 0) return Vote::Mixed;
+  // Pixel (i, j) covers [i − 0.5, i + 0.5): the rectangle's pixels whose centres may be hit.
+  int px0 = static_cast<int>(std::floor(x0 - 0.5)), px1 = static_cast<int>(std::ceil(x1 + 1.5));
+  int py0 = static_cast<int>(std::floor(y0 - 0.5)), py1 = static_cast<int>(std::ceil(y1 + 1.5));
+  const int w = v.inside.cols, h = v.inside.rows;
+  if (px1 <= 0 || py1 <= 0 || px0 >= w || py0 >= h) return outside;
+  bool partly_outside = px0 < 0 || py0 < 0 || px1 > w || py1 > h;
+  int cx0 = std::max(px0, 0), cy0 = std::max(py0, 0), cx1 = std::min(px1, w), cy1 = std::min(py1, h);
+  long n = v.count(cx0, cy0, cx1, cy1);
+  long area = static_cast<long>(cx1 - cx0) * (cy1 - cy0);
+  if (n == 0) return partly_outside && !outside_rejects ? Vote::NoAccept : Vote::Reject;
+  if (n == area && !partly_outside) return Vote::Accept;
+  return Vote::Mixed;
+}
+
+Vote point_vote(const View& v, const Eigen::Vector3d& X, bool outside_rejects) {
+  const Camera& c = *v.camera;
+  const Vote outside = outside_rejects ? Vote::Reject : Vote::None;
+  if (c.to_camera(X).z() <= 1e-9) return outside;
+  Eigen::Vector2d p = c.project(X);
+  int x = static_cast<int>(std::lround(p.x())), y = static_cast<int>(std::lround(p.y()));
+  if (x < 0 || y < 0 || x >= v.inside.cols || y >= v.inside.rows) return outside;
+  return v.inside.at<unsigned char>(y, x) ? Vote::Accept : Vote::Reject;
+}
+
+struct Carver {
+  std::vector<View> views;
+  int max_rejects = 0; // N − K
+  bool outside_rejects = true;
+
+  bool keep_point(const Eigen::Vector3d& X) const {
+    int rejects = 0, accepts = 0;
+    for (const View& v : views) {
+      Vote vote = point_vote(v, X, outside_rejects);
+      if (vote == Vote::Reject && ++rejects > max_rejects) return false;
+      accepts += vote == Vote::Accept;
+    }
+    return accepts >= 2;
+  }
+
+  // 1: every point is kept, 0: none is, −1: it depends.
+  int classify(const Eigen::AlignedBox3d& box) const {
+    int rejects = 0, maybe_rejects = 0, accepts = 0, maybe_accepts = 0;
+    for (const View& v : views) {
+      switch (box_vote(v, box, outside_rejects)) {
+      case Vote::Reject:
+        if (++rejects > max_rejects) return 0;
+        break;
+      case Vote::Accept: ++accepts; break;
+      case Vote::Mixed: ++maybe_rejects, ++maybe_accepts; break;
+      case Vote::NoAccept: ++maybe_rejects; break;
+      case Vote::None: break;
+      }
+    }
+    if (accepts + maybe_accepts < 2) return 0; // no point of it can reach two accepting views
+    if (rejects + maybe_rejects <= max_rejects && accepts >= 2) return 1;
+    return -1;
+  }
+};
+
+Carver make_carver(const Rig& rig, const std::vector<cv::Mat>& masks, int min_views, bool outside_rejects) {
+  const int n = static_cast<int>(rig.cameras.size());
+  if (static_cast<int>(masks.size()) != n)
+    throw Error("", std::to_string(masks.size()) + " masks for " + std::to_string(n) + " cameras");
+  int k = min_views == 0 ? n : min_views;
+  if (k < 2 || k > n)
+    throw UsageError("--min-views must be between 2 and the number of cameras (" + std::to_string(n) + ")");
+  Carver carver;
+  carver.max_rejects = n - k;
+  carver.outside_rejects = outside_rejects;
+  for (int i = 0; i < n; ++i) {
+    const Camera& c = rig.cameras[i];
+    if (masks[i].cols != c.width || masks[i].rows != c.height)
+      throw Error("", "camera " + c.name + ": mask is " + std::to_string(masks[i].cols) + "x" +
+                          std::to_string(masks[i].rows) + ", the camera " + std::to_string(c.width) +
+                          "x" + std::to_string(c.height));
+    View v{&c, {}, {}};
+    cv::compare(masks[i], 128, v.inside, cv::CMP_GE);
+    v.inside /= 255;
+    cv::integral(v.inside, v.sum, CV_32S);
+    carver.views.push_back(std::move(v));
+  }
+  return carver;
+}
+
+constexpr int kBlock = 16; // voxels per side of the coarsest cells; a power of two
+
+// Carves the cell of `size` voxels at `first` (voxel index of its lowest corner) into `out`.
+void carve_cell(const Carver& carver, const Occupancy& grid, const Eigen::Vector3i& first, int size,
+                int subsamples, std::vector<float>& value) {
+  const Eigen::Vector3i last = (first + Eigen::Vector3i::Constant(size)).cwiseMin(grid.dims);
+  if ((last.array() <= first.array()).any()) return;
+  const double h = grid.voxel;
+  Eigen::AlignedBox3d box(grid.origin + h * (first.cast<double>() - Eigen::Vector3d::Constant(0.5)),
+                          grid.origin + h * (last.cast<double>() - Eigen::Vector3d::Constant(0.5)));
+  int c = carver.classify(box);
+  if (c == 0) return;
+  auto index = [&](int x, int y, int z) {
+    return (static_cast<std::size_t>(z) * grid.dims.y() + y) * grid.dims.x() + x;
+  };
+  if (c == 1) {
+    for (int z = first.z(); z < last.z(); ++z)
+      for (int y = first.y(); y < last.y(); ++y)
+        for (int x = first.x(); x < last.x(); ++x) value[index(x, y, z)] = 1;
+    return;
+  }
+  if (size > 1) {
+    int half = size / 2;
+    for (int i = 0; i < 8; ++i)
+      carve_cell(carver, grid, first + half * Eigen::Vector3i(i & 1, (i >> 1) & 1, (i >> 2) & 1), half,
+                 subsamples, value);
+    return;
+  }
+  // A surface voxel: the fraction of its s³ sample points that are kept (the centre alone when s = 1).
+  const Eigen::Vector3d centre = grid.origin + h * first.cast<double>();
+  int kept = 0;
+  for (int k = 0; k < subsamples; ++k)
+    for (int j = 0; j < subsamples; ++j)
+      for (int i = 0; i < subsamples; ++i) {
+        Eigen::Vector3d offset = (Eigen::Vector3d(i, j, k) + Eigen::Vector3d::Constant(0.5)) / subsamples -
+                                 Eigen::Vector3d::Constant(0.5);
+        kept += carver.keep_point(subsamples == 1 ? centre : centre + h * offset);
+      }
+  value[index(first.x(), first.y(), first.z())] = static_cast<float>(kept) / (subsamples * subsamples * subsamples);
+}
+
+Occupancy carve(const Carver& carver, const Eigen::AlignedBox3d& box, double voxel, int subsamples) {
+  Occupancy grid;
+  grid.voxel = voxel;
+  Eigen::Vector3d extent = box.sizes();
+  for (int a = 0; a < 3; ++a) grid.dims[a] = std::max(1, static_cast<int>(std::ceil(extent[a] / voxel)));
+  // Centre the grid on the box, so that a box that is not a multiple of the voxel loses nothing.
+  grid.origin = box.center() - 0.5 * voxel * (grid.dims.cast<double>() - Eigen::Vector3d::Ones());
+  double cells = static_cast<double>(grid.dims.x()) * grid.dims.y() * grid.dims.z();
+  if (cells > 2e9) throw UsageError("the box holds " + std::to_string(static_cast<long>(cells)) +
+                                    " voxels: choose a larger --voxel or a smaller --box");
+  grid.value.assign(static_cast<std::size_t>(cells), 0.0f);
+  Eigen::Vector3i blocks = (grid.dims.array() + kBlock - 1) / kBlock;
+  const std::size_t n = static_cast<std::size_t>(blocks.x()) * blocks.y() * blocks.z();
+  // Blocks write disjoint voxels, so the result does not depend on the thread count.
+  parallel_for(n, [&](std::size_t b) {
+    Eigen::Vector3i cell(static_cast<int>(b % blocks.x()), static_cast<int>((b / blocks.x()) % blocks.y()),
+                         static_cast<int>(b / (static_cast<std::size_t>(blocks.x()) * blocks.y())));
+    carve_cell(carver, grid, kBlock * cell, kBlock, subsamples, grid.value);
+  });
+  return grid;
+}
+
+} // namespace
+
+long Occupancy::occupied() const {
+  return std::count_if(value.begin(), value.end(), [](float v) { return v >= 0.5f; });
+}
+
+Eigen::AlignedBox3d silhouette_box(const Rig& rig, const std::vector<cv::Mat>& masks, int min_views,
+                                   bool outside_rejects) {
+  Carver carver = make_carver(rig, masks, min_views, outside_rejects);
+  Eigen::AlignedBox3d centres;
+  for (const Camera& c : rig.cameras) centres.extend(c.centre());
+  double side = 2 * centres.sizes().maxCoeff();
+  if (!(side > 0)) throw Error("", "the cameras are all at one point");
+  Eigen::AlignedBox3d cube(centres.center() - Eigen::Vector3d::Constant(side / 2),
+                           centres.center() + Eigen::Vector3d::Constant(side / 2));
+  // Coarse cells are kept unless some views surely reject them: conservative, so thin limbs stay in.
+  const int n = 64;
+  const double h = side / n;
+  std::vector<unsigned char> kept(static_cast<std::size_t>(n) * n * n, 0);
+  parallel_for(kept.size(), [&](std::size_t i) {
+    Eigen::Vector3d lo = cube.min() + h * Eigen::Vector3d(static_cast<double>(i % n),
+                                                          static_cast<double>((i / n) % n),
+                                                          static_cast<double>(i / (n * n)));
+    kept[i] = carver.classify(Eigen::AlignedBox3d(lo, lo + Eigen::Vector3d::Constant(h))) != 0;
+  });
+  Eigen::AlignedBox3d box;
+  for (std::size_t i = 0; i < kept.size(); ++i)
+    if (kept[i]) {
+      Eigen::Vector3d lo = cube.min() + h * Eigen::Vector3d(static_cast<double>(i % n),
+                                                            static_cast<double>((i / n) % n),
+                                                            static_cast<double>(i / (n * n)));
+      box.extend(lo - Eigen::Vector3d::Constant(h));
+      box.extend(lo + Eigen::Vector3d::Constant(2 * h));
+    }
+  return box;
+}
+
+Occupancy visual_hull(const Rig& rig, const std::vector<cv::Mat>& masks, const HullOptions& options) {
+  if (!(options.voxel > 0)) throw UsageError("--voxel must be positive");
+  if (options.subsamples < 1 || options.subsamples > 8) throw UsageError("--subsamples must be 1..8");
+  Carver carver = make_carver(rig, masks, options.min_views, options.outside_rejects);
+  Eigen::AlignedBox3d box = options.box.isEmpty() ? silhouette_box(rig, masks, options.min_views, options.outside_rejects)
+                                                : options.box;
+  if (box.isEmpty()) throw Error("", "the silhouette cones do not intersect: the hull is empty");
+  Occupancy grid = carve(carver, box, options.voxel, options.subsamples);
+  if (grid.occupied() == 0) throw Error("", "the hull is empty");
+  return grid;
+}
+
+} // namespace gv

@@ -1,0 +1,49 @@
+#pragma once
+// The visual hull (the paper's §3.1): the voxels whose centres project inside the silhouettes, carved
+// coarse to fine so that the work grows with the surface, not the volume.
+//
+// Votes: a camera accepts a point that projects inside its mask and rejects one that projects inside its
+// image but outside the mask. A point that projects outside the image or lies behind the camera is
+// rejected too in a studio, whose cameras all see the whole capture volume; with outside_rejects off
+// (--outside ignore) it gets no vote from that camera, for data sets whose object leaves the field of
+// view of some cameras. A voxel is kept when at most N − K cameras reject it (K = --min-views, default N)
+// and at least two accept it (one view alone says nothing about depth).
+#include "formats/rig.h"
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <opencv2/core.hpp>
+
+#include <vector>
+
+namespace gv {
+
+struct HullOptions {
+  double voxel = 0.01;          // edge length, world units
+  Eigen::AlignedBox3d box;      // empty: found from the cameras and silhouettes
+  int min_views = 0;            // K; 0 means every camera
+  int subsamples = 2;           // s: surface voxels are tested at s³ points, for a fractional occupancy
+  bool outside_rejects = true;  // a point outside an image or behind its camera is rejected by it
+};
+
+// A dense block of occupancy: value[(z·dims.y + y)·dims.x + x] in [0, 1] is the fraction of the voxel's
+// samples that are kept (0 outside, 1 inside, between on the surface), voxel (x, y, z) centred at
+// origin + voxel·(x, y, z).
+struct Occupancy {
+  Eigen::Vector3d origin = Eigen::Vector3d::Zero();
+  double voxel = 0;
+  Eigen::Vector3i dims = Eigen::Vector3i::Zero();
+  std::vector<float> value;
+  long occupied() const; // voxels with value >= 0.5
+};
+
+// Masks: one 8-bit mask per camera of the rig (>= 128 = person), each of its camera's size.
+Occupancy visual_hull(const Rig& rig, const std::vector<cv::Mat>& masks, const HullOptions& options);
+
+// The box that the silhouette cones' intersection fits in: a coarse conservative carve of a cube around
+// the cameras (twice their spread), then the bounds of what is left, one coarse cell larger.
+// Empty when nothing is left.
+Eigen::AlignedBox3d silhouette_box(const Rig& rig, const std::vector<cv::Mat>& masks, int min_views,
+                                   bool outside_rejects);
+
+} // namespace gv
