@@ -1,5 +1,6 @@
 # gv-testgen: generators of test inputs. Each generator is one source file here; add it to the list.
 add_executable(gv-testgen
+  diff.cpp
   main.cpp
   mesh.cpp
   registry.cpp
