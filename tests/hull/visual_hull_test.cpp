@@ -56,7 +56,7 @@ bool inside(const std::vector<Ball>& balls, const Eigen::Vector3d& p) {
   return false;
 }
 
-Eigen::Vector3d voxel_centre(const gv::Occupancy& g, long i) {
+Eigen::Vector3d voxel_centre(const gv::VoxelGrid& g, long i) {
   long x = i % g.dims.x(), y = (i / g.dims.x()) % g.dims.y(), z = i / (static_cast<long>(g.dims.x()) * g.dims.y());
   return g.origin + g.voxel * Eigen::Vector3d(x, y, z);
 }
@@ -70,7 +70,7 @@ TEST(VisualHull, KeepsEveryTrueVoxelAndLittleElse) {
   for (const gv::Camera& c : rig.cameras) masks.push_back(silhouette(c, balls));
   gv::HullOptions options;
   options.voxel = 0.02;
-  gv::Occupancy hull = gv::visual_hull(rig, masks, options);
+  gv::VoxelGrid hull = gv::visual_hull(rig, masks, options);
 
   long truth = 0, kept = 0, both = 0, lost = 0;
   for (long i = 0; i < static_cast<long>(hull.value.size()); ++i) {
@@ -115,7 +115,7 @@ TEST(VisualHull, MinViewsKeepsALimbThatOneBadMaskCuts) {
   options.box = Eigen::AlignedBox3d(Eigen::Vector3d(-0.5, -0.5, 0.7), Eigen::Vector3d(0.5, 0.5, 1.7));
   EXPECT_THROW(gv::visual_hull(rig, masks, options), gv::Error); // every view must agree: empty
   options.min_views = 9;
-  gv::Occupancy hull = gv::visual_hull(rig, masks, options);
+  gv::VoxelGrid hull = gv::visual_hull(rig, masks, options);
   EXPECT_GT(hull.occupied(), 0.8 * 4.0 / 3 * M_PI * std::pow(0.3 / 0.04, 3));
 }
 
@@ -126,8 +126,8 @@ TEST(VisualHull, SameResultWhateverTheThreads) {
   for (const gv::Camera& c : rig.cameras) masks.push_back(silhouette(c, balls));
   gv::HullOptions options;
   options.voxel = 0.03;
-  gv::Occupancy a = gv::visual_hull(rig, masks, options);
-  gv::Occupancy b = gv::visual_hull(rig, masks, options);
+  gv::VoxelGrid a = gv::visual_hull(rig, masks, options);
+  gv::VoxelGrid b = gv::visual_hull(rig, masks, options);
   EXPECT_EQ(a.value, b.value);
 }
 

@@ -133,7 +133,7 @@ Carver make_carver(const Rig& rig, const std::vector<cv::Mat>& masks, int min_vi
 constexpr int kBlock = 16; // voxels per side of the coarsest cells; a power of two
 
 // Carves the cell of `size` voxels at `first` (voxel index of its lowest corner) into `out`.
-void carve_cell(const Carver& carver, const Occupancy& grid, const Eigen::Vector3i& first, int size,
+void carve_cell(const Carver& carver, const VoxelGrid& grid, const Eigen::Vector3i& first, int size,
                 int subsamples, std::vector<float>& value) {
   const Eigen::Vector3i last = (first + Eigen::Vector3i::Constant(size)).cwiseMin(grid.dims);
   if ((last.array() <= first.array()).any()) return;
@@ -142,13 +142,10 @@ void carve_cell(const Carver& carver, const Occupancy& grid, const Eigen::Vector
                           grid.origin + h * (last.cast<double>() - Eigen::Vector3d::Constant(0.5)));
   int c = carver.classify(box);
   if (c == 0) return;
-  auto index = [&](int x, int y, int z) {
-    return (static_cast<std::size_t>(z) * grid.dims.y() + y) * grid.dims.x() + x;
-  };
   if (c == 1) {
     for (int z = first.z(); z < last.z(); ++z)
       for (int y = first.y(); y < last.y(); ++y)
-        for (int x = first.x(); x < last.x(); ++x) value[index(x, y, z)] = 1;
+        for (int x = first.x(); x < last.x(); ++x) value[grid.index(x, y, z)] = 1;
     return;
   }
   if (size > 1) {
@@ -168,11 +165,11 @@ void carve_cell(const Carver& carver, const Occupancy& grid, const Eigen::Vector
                                  Eigen::Vector3d::Constant(0.5);
         kept += carver.keep_point(subsamples == 1 ? centre : centre + h * offset);
       }
-  value[index(first.x(), first.y(), first.z())] = static_cast<float>(kept) / (subsamples * subsamples * subsamples);
+  value[grid.index(first.x(), first.y(), first.z())] = static_cast<float>(kept) / (subsamples * subsamples * subsamples);
 }
 
-Occupancy carve(const Carver& carver, const Eigen::AlignedBox3d& box, double voxel, int subsamples) {
-  Occupancy grid;
+VoxelGrid carve(const Carver& carver, const Eigen::AlignedBox3d& box, double voxel, int subsamples) {
+  VoxelGrid grid;
   grid.voxel = voxel;
   Eigen::Vector3d extent = box.sizes();
   for (int a = 0; a < 3; ++a) grid.dims[a] = std::max(1, static_cast<int>(std::ceil(extent[a] / voxel)));
@@ -194,10 +191,6 @@ Occupancy carve(const Carver& carver, const Eigen::AlignedBox3d& box, double vox
 }
 
 } // namespace
-
-long Occupancy::occupied() const {
-  return std::count_if(value.begin(), value.end(), [](float v) { return v >= 0.5f; });
-}
 
 Eigen::AlignedBox3d silhouette_box(const Rig& rig, const std::vector<cv::Mat>& masks, int min_views,
                                    bool outside_rejects) {
@@ -230,14 +223,14 @@ Eigen::AlignedBox3d silhouette_box(const Rig& rig, const std::vector<cv::Mat>& m
   return box;
 }
 
-Occupancy visual_hull(const Rig& rig, const std::vector<cv::Mat>& masks, const HullOptions& options) {
+VoxelGrid visual_hull(const Rig& rig, const std::vector<cv::Mat>& masks, const HullOptions& options) {
   if (!(options.voxel > 0)) throw UsageError("--voxel must be positive");
   if (options.subsamples < 1 || options.subsamples > 8) throw UsageError("--subsamples must be 1..8");
   Carver carver = make_carver(rig, masks, options.min_views, options.outside_rejects);
   Eigen::AlignedBox3d box = options.box.isEmpty() ? silhouette_box(rig, masks, options.min_views, options.outside_rejects)
                                                 : options.box;
   if (box.isEmpty()) throw Error("", "the silhouette cones do not intersect: the hull is empty");
-  Occupancy grid = carve(carver, box, options.voxel, options.subsamples);
+  VoxelGrid grid = carve(carver, box, options.voxel, options.subsamples);
   if (grid.occupied() == 0) throw Error("", "the hull is empty");
   return grid;
 }

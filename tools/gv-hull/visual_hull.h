@@ -9,6 +9,7 @@
 // view of some cameras. A voxel is kept when at most N − K cameras reject it (K = --min-views, default N)
 // and at least two accept it (one view alone says nothing about depth).
 #include "formats/rig.h"
+#include "libshared/voxel_grid.h"
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
@@ -26,19 +27,8 @@ struct HullOptions {
   bool outside_rejects = true;  // a point outside an image or behind its camera is rejected by it
 };
 
-// A dense block of occupancy: value[(z·dims.y + y)·dims.x + x] in [0, 1] is the fraction of the voxel's
-// samples that are kept (0 outside, 1 inside, between on the surface), voxel (x, y, z) centred at
-// origin + voxel·(x, y, z).
-struct Occupancy {
-  Eigen::Vector3d origin = Eigen::Vector3d::Zero();
-  double voxel = 0;
-  Eigen::Vector3i dims = Eigen::Vector3i::Zero();
-  std::vector<float> value;
-  long occupied() const; // voxels with value >= 0.5
-};
-
 // Masks: one 8-bit mask per camera of the rig (>= 128 = person), each of its camera's size.
-Occupancy visual_hull(const Rig& rig, const std::vector<cv::Mat>& masks, const HullOptions& options);
+VoxelGrid visual_hull(const Rig& rig, const std::vector<cv::Mat>& masks, const HullOptions& options);
 
 // The box that the silhouette cones' intersection fits in: a coarse conservative carve of a cube around
 // the cameras (twice their spread), then the bounds of what is left, one coarse cell larger.
