@@ -1,0 +1,221 @@
+#include "tools/gv-import/import.h"
+
+#include "formats/capture.h"
+#include "formats/rig.h"
+#include "libshared/cli.h"
+#include "libshared/error.h"
+
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <map>
+#include <regex>
+
+namespace fs = std::filesystem;
+
+namespace gv {
+namespace {
+
+// The files of a folder whose names match a pattern, in the order of the number its first group holds.
+std::vector<fs::path> numbered(const fs::path& folder, const std::regex& pattern) {
+  std::map<long, fs::path> found;
+  std::error_code ec;
+  if (!fs::is_directory(folder, ec)) return {};
+  for (const auto& entry : fs::directory_iterator(folder, ec)) {
+    std::smatch m;
+    const std::string name = entry.path().filename().string();
+    if (std::regex_match(name, m, pattern)) found[std::stol(m[1])] = entry.path();
+  }
+  std::vector<fs::path> files;
+  for (auto& [frame, path] : found) files.push_back(path);
+  return files;
+}
+
+// One camera's frames, in order: images and masks (either may be absent from a data set).
+struct Frames {
+  std::vector<fs::path> images, masks;
+};
+
+// The number in a converted camera's name: 7 for "cam07".
+int camera_number(const Camera& c) { return std::stoi(c.name.substr(3)); }
+
+std::vector<Frames> find_frames(const Dataset& set, const fs::path& dir, const Rig& rig) {
+  std::vector<Frames> frames(rig.cameras.size());
+  for (size_t i = 0; i < rig.cameras.size(); ++i) {
+    const Camera& c = rig.cameras[i];
+    switch (set.layout) {
+    case DatasetLayout::middlebury:
+      for (const fs::path& p : {dir / "images" / (c.name + ".png"), dir / (c.name + ".png")})
+        if (fs::is_regular_file(p)) {
+          frames[i].images = {p};
+          break;
+        }
+      break;
+    case DatasetLayout::tsinghua: {
+      const std::string n = std::to_string(camera_number(c));
+      frames[i].images = numbered(dir / "images", std::regex(".*_" + n + "_([0-9]+)\\.png"));
+      frames[i].masks = numbered(dir / "silhouettes", std::regex(".*_" + n + "_([0-9]+)_segmented\\.png"));
+      break;
+    }
+    case DatasetLayout::mit:
+      frames[i].masks = numbered(dir / "silhouettes",
+                                 std::regex("Silhouette" + std::to_string(camera_number(c)) + "_([0-9]+)\\.png"));
+      break;
+    }
+  }
+  return frames;
+}
+
+// Every camera has the same number of frames, and at least one.
+int check_frames(const std::vector<Frames>& frames, const Rig& rig, const fs::path& dir) {
+  const auto count = [&](const Frames& f) { return std::max(f.images.size(), f.masks.size()); };
+  const size_t n = count(frames[0]);
+  for (size_t i = 0; i < frames.size(); ++i) {
+    const std::string who = "camera " + rig.cameras[i].name;
+    if (count(frames[i]) == 0) throw Error(dir.string(), who + ": no image or silhouette");
+    if (count(frames[i]) != n || (!frames[i].images.empty() && frames[i].images.size() != n) ||
+        (!frames[i].masks.empty() && frames[i].masks.size() != n))
+      throw Error(dir.string(), who + ": " + std::to_string(frames[i].images.size()) + " images and " +
+                                    std::to_string(frames[i].masks.size()) + " silhouettes, camera " +
+                                    rig.cameras[0].name + " has " + std::to_string(n) + " frames");
+  }
+  return int(n);
+}
+
+void link(const fs::path& target, const fs::path& link_path) {
+  std::error_code ec;
+  fs::create_symlink(target, link_path, ec);
+  if (ec) throw Error(link_path.string(), "cannot make a link: " + ec.message());
+}
+
+// The Tsinghua silhouettes are RGB with R = G = B; the tree's masks are 8-bit grey.
+void write_grey_mask(const fs::path& from, const fs::path& to, const Camera& camera) {
+  const cv::Mat image = read_png(from, cv::IMREAD_GRAYSCALE);
+  if (image.cols != camera.width || image.rows != camera.height)
+    throw Error(from.string(), "silhouette is " + std::to_string(image.cols) + "×" + std::to_string(image.rows) +
+                                   ", camera " + camera.name + " is " + std::to_string(camera.width) + "×" +
+                                   std::to_string(camera.height));
+  if (!cv::imwrite(to.string(), image)) throw Error(to.string(), "cannot write");
+}
+
+void check_motion_name(const std::string& motion) {
+  static const std::regex folder_name("[A-Za-z0-9_][A-Za-z0-9_.-]*");
+  if (!std::regex_match(motion, folder_name) || motion == "mask" || motion == "cameras.yaml")
+    throw UsageError("--motion must be a plain folder name (letters, digits, _ . -), not '" + motion + "'");
+}
+
+// Refuses to replace what --force does not allow; true when `capture` exists and must be replaced.
+bool check_capture(const fs::path& capture, bool force) {
+  std::error_code ec;
+  const fs::path parent = capture.parent_path().empty() ? fs::path(".") : capture.parent_path();
+  if (!fs::is_directory(parent, ec)) throw Error(capture.string(), "its parent folder does not exist");
+  if (!fs::exists(fs::symlink_status(capture, ec))) return false;
+  if (!fs::is_directory(fs::symlink_status(capture, ec)))
+    throw Error(capture.string(), "exists and is not a folder");
+  if (fs::is_empty(capture, ec)) return true;
+  if (!force) throw Error(capture.string(), "exists and is not empty (--force replaces it)");
+  return true;
+}
+
+// A folder that is removed unless it was kept.
+struct TempFolder {
+  fs::path path;
+  bool kept = false;
+  explicit TempFolder(fs::path p) : path(std::move(p)) {
+    std::error_code ec;
+    fs::remove_all(path, ec);
+    if (!fs::create_directory(path, ec)) throw Error(path.string(), "cannot make folder: " + ec.message());
+  }
+  ~TempFolder() {
+    std::error_code ec;
+    if (!kept) fs::remove_all(path, ec);
+  }
+};
+
+} // namespace
+
+Dataset detect_dataset(const fs::path& dir) {
+  std::error_code ec;
+  if (!fs::exists(dir, ec)) throw Error(dir.string(), "no such folder");
+  if (!fs::is_directory(dir, ec)) throw Error(dir.string(), "not a folder");
+  std::vector<Dataset> found;
+  for (const auto& entry : fs::directory_iterator(dir, ec)) {
+    const std::string name = entry.path().filename().string();
+    if (!entry.is_regular_file(ec)) continue;
+    if (name.ends_with("_par.txt")) found.push_back({DatasetLayout::middlebury, entry.path(), "static"});
+    if (name.starts_with("calibParams") && name.ends_with(".txt"))
+      found.push_back({DatasetLayout::tsinghua, entry.path(), "static"});
+  }
+  if (fs::is_regular_file(dir / "calibration" / "Camera1.Pmat.cal", ec))
+    found.push_back({DatasetLayout::mit, dir / "calibration", "crane"});
+  if (found.empty())
+    throw Error(dir.string(), "unknown layout: no *_par.txt, calibParams*.txt or calibration/Camera1.Pmat.cal");
+  if (found.size() > 1)
+    throw Error(dir.string(), "ambiguous layout: " + found[0].calibration.filename().string() + " and " +
+                                  found[1].calibration.filename().string());
+  return found[0];
+}
+
+int import_dataset(const ImportOptions& o) {
+  if (!o.motion.empty()) check_motion_name(o.motion);
+  const Dataset set = detect_dataset(o.dataset);
+  const std::string motion = o.motion.empty() ? set.motion : o.motion;
+  const bool replace = check_capture(o.capture, o.force);
+
+  Rig rig;
+  switch (set.layout) {
+  case DatasetLayout::middlebury: rig = read_middlebury_par(set.calibration.string()); break;
+  case DatasetLayout::tsinghua: rig = read_tsinghua_calib(set.calibration.string()); break;
+  case DatasetLayout::mit: rig = read_mit_calibration(set.calibration.string()); break;
+  }
+  // Links point at absolute paths, so that the capture may live anywhere.
+  const fs::path dir = fs::canonical(o.dataset);
+  const std::vector<Frames> frames = find_frames(set, dir, rig);
+  const int count = check_frames(frames, rig, o.dataset);
+
+  const fs::path capture = fs::absolute(o.capture).lexically_normal();
+  const fs::path name = capture.filename().empty() ? capture.parent_path().filename() : capture.filename();
+  const fs::path target = capture.filename().empty() ? capture.parent_path() : capture;
+  TempFolder temp(target.parent_path() / ("." + name.string() + ".gv-import-" + std::to_string(::getpid())));
+  write_rig(rig, (temp.path / "cameras.yaml").string());
+  for (size_t i = 0; i < rig.cameras.size(); ++i) {
+    const Camera& c = rig.cameras[i];
+    const fs::path images = temp.path / motion / c.name, masks = temp.path / motion / "mask" / c.name;
+    if (!frames[i].images.empty()) fs::create_directories(images);
+    if (!frames[i].masks.empty()) fs::create_directories(masks);
+    for (int f = 0; f < int(frames[i].images.size()); ++f)
+      link(frames[i].images[f], images / (Capture::frame_name(f) + ".png"));
+    for (int f = 0; f < int(frames[i].masks.size()); ++f) {
+      const fs::path mask = masks / (Capture::frame_name(f) + ".png");
+      if (set.layout == DatasetLayout::tsinghua)
+        write_grey_mask(frames[i].masks[f], mask, c);
+      else
+        link(frames[i].masks[f], mask);
+    }
+  }
+
+  std::error_code ec;
+  if (replace) {
+    const fs::path old = temp.path.string() + "-old";
+    fs::rename(target, old, ec);
+    if (ec) throw Error(target.string(), "cannot replace: " + ec.message());
+    fs::rename(temp.path, target, ec);
+    if (ec) {
+      const std::string reason = ec.message();
+      fs::rename(old, target, ec);
+      throw Error(target.string(), "cannot replace: " + reason);
+    }
+    fs::remove_all(old, ec);
+  } else {
+    fs::rename(temp.path, target, ec);
+    if (ec) throw Error(target.string(), "cannot write: " + ec.message());
+  }
+  temp.kept = true;
+  note(std::to_string(rig.cameras.size()) + " cameras, " + std::to_string(count) + " frames of motion " + motion);
+  return count;
+}
+
+} // namespace gv
