@@ -8,9 +8,12 @@
 #include <opencv2/core.hpp>
 #include <opencv2/core/eigen.hpp>
 #include <opencv2/core/utils/logger.hpp>
+#include <opencv2/imgcodecs.hpp>
 
 #include <cerrno>
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -190,6 +193,50 @@ void size_from_images(Camera& c, const fs::path& dir, const std::vector<std::str
   c.height = height;
 }
 
+// The normal of the least-squares plane through the camera centres, pointing against the cameras'
+// mean image-down axis: the up direction of a studio whose cameras hang on a level ring.
+Eigen::Vector3d ring_up(const Rig& rig) {
+  Eigen::Vector3d mean = Eigen::Vector3d::Zero(), down = Eigen::Vector3d::Zero();
+  for (const Camera& c : rig.cameras) mean += c.centre() / double(rig.cameras.size());
+  Eigen::Matrix3d scatter = Eigen::Matrix3d::Zero();
+  for (const Camera& c : rig.cameras) {
+    scatter += (c.centre() - mean) * (c.centre() - mean).transpose();
+    down += c.R.row(1).transpose();
+  }
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen(scatter);
+  Eigen::Vector3d up = eigen.eigenvectors().col(0);
+  return up.dot(down) > 0 ? Eigen::Vector3d(-up) : up;
+}
+
+// The lowest point, along up, of a coarse visual hull carved from the silhouettes (centre sampling of
+// a grid around the ring's centre; a point outside an image is carved). NaN when a silhouette is
+// missing or nothing is left.
+double hull_floor(const Rig& rig, const std::vector<cv::Mat>& silhouettes) {
+  Eigen::Vector3d centre = Eigen::Vector3d::Zero();
+  for (const Camera& c : rig.cameras) centre += c.centre() / double(rig.cameras.size());
+  double radius = 0;
+  for (const Camera& c : rig.cameras) radius += (c.centre() - centre).norm() / double(rig.cameras.size());
+  const Eigen::Vector3d e1 = rig.up.unitOrthogonal(), e2 = rig.up.cross(e1);
+  const int n = 48;
+  const double step = radius / n;
+  double lowest = std::numeric_limits<double>::infinity();
+  for (int k = -n; k < n; ++k)
+    for (int i = -n / 2; i < n / 2; ++i)
+      for (int j = -n / 2; j < n / 2; ++j) {
+        const Eigen::Vector3d X = centre + step * ((i + 0.5) * e1 + (j + 0.5) * e2 + (k + 0.5) * rig.up);
+        bool inside = true;
+        for (size_t c = 0; c < rig.cameras.size() && inside; ++c) {
+          const Camera& cam = rig.cameras[c];
+          const Eigen::Vector2d p = cam.project(X);
+          const int u = int(std::lround(p.x())), v = int(std::lround(p.y()));
+          inside = cam.in_front(X) && u >= 0 && v >= 0 && u < silhouettes[c].cols && v < silhouettes[c].rows &&
+                   silhouettes[c].at<uchar>(v, u) >= 128;
+        }
+        if (inside) lowest = std::min(lowest, rig.up.dot(X) - 0.5 * step);
+      }
+  return std::isfinite(lowest) ? lowest : std::numeric_limits<double>::quiet_NaN();
+}
+
 } // namespace
 
 int Rig::index(const std::string& name, const std::string& file) const {
@@ -320,7 +367,7 @@ Rig read_middlebury_par(const std::string& path) {
   if (!in.done()) throw Error(path, "more than the " + std::to_string(count) + " cameras declared");
   rig.units = "m";
   rig.up = Eigen::Vector3d::UnitZ();
-  rig.comment = "Middlebury multi-view stereo calibration: metres; it states no up direction (up is a guess)";
+  rig.comment = "Middlebury multi-view stereo calibration: metres; it states no up direction or floor (these are placeholders)";
   check_rig(rig, path);
   return rig;
 }
@@ -355,15 +402,37 @@ Rig read_tsinghua_calib(const std::string& path) {
     check_camera(c, path);
     rig.cameras.push_back(c);
   }
-  // The dome's world is camera 0's frame and its unit is not stated. The visual hull is 16 units tall
-  // with camera 0's y running down the body, from y = -7.1 (head) to 8.9 (feet).
+  // The dome's world is camera 0's frame, and camera 0 looks down at the floor: up is the normal of the
+  // camera ring, and the floor the lowest point of the person's visual hull where the silhouettes are
+  // beside the file. The unit is not stated: the hull is 16 units tall, decimetres for an adult.
   rig.units = "dm";
-  rig.up = -Eigen::Vector3d::UnitY();
-  rig.floor = -8.9;
-  rig.comment =
-      "Tsinghua dome calibration: the world is camera 0's frame. Units, up and floor are inferred, not\n"
-      "stated: the visual hull is 16 units tall (decimetres for a standing adult), camera 0's y axis runs\n"
-      "down the body and the feet are at y = 8.9, so up = -y and the floor is up.X = -8.9.";
+  rig.up = ring_up(rig);
+  std::vector<cv::Mat> silhouettes;
+  for (const Camera& c : rig.cameras) {
+    const std::regex own(".*_" + std::to_string(std::stoi(c.name.substr(3))) + "_[0-9]+_segmented\\.png");
+    std::vector<std::string> names;
+    std::error_code ec;
+    for (const auto& e : fs::directory_iterator(dir / "silhouettes", ec))
+      if (std::regex_match(e.path().filename().string(), own)) names.push_back(e.path().string());
+    std::sort(names.begin(), names.end());
+    if (names.empty()) break;
+    cv::Mat m = cv::imread(names[0], cv::IMREAD_GRAYSCALE);
+    if (m.empty()) break;
+    silhouettes.push_back(m);
+  }
+  std::ostringstream note;
+  note << "Tsinghua dome calibration: the world is camera 0's frame. Units, up and floor are inferred, not\n"
+          "stated: dm because the person is 16 units tall; up is the normal of the camera ring ("
+       << std::acos(std::clamp(-rig.up.y(), -1.0, 1.0)) * 180 / M_PI << " degrees from camera 0's -y)";
+  const double floor = silhouettes.size() == rig.cameras.size() ? hull_floor(rig, silhouettes) : NAN;
+  if (std::isfinite(floor)) {
+    rig.floor = floor;
+    note << ";\nthe floor is the lowest point of a coarse visual hull of the first frame's silhouettes";
+  } else {
+    rig.floor = rig.up.dot(-8.9 * Eigen::Vector3d::UnitY() + 23.75 * Eigen::Vector3d::UnitZ());
+    note << ";\nthe floor is at the feet of the data set's README (y = 8.9 at z = 23.75; no silhouettes here)";
+  }
+  rig.comment = note.str();
   check_rig(rig, path);
   return rig;
 }

@@ -32,7 +32,9 @@ void write_rig(const Rig& rig, const std::string& path);
 // Image sizes are read from the PNGs beside the file when present (else 640×480, the data sets' size).
 Rig read_middlebury_par(const std::string& path);
 // Tsinghua dome `calibParams*.txt`: per camera an index, K (3 rows), two radial coefficients (k1 k2),
-// [R|t] (3 rows of 4). Image size from images/ beside it when present (else 1024×768).
+// [R|t] (3 rows of 4). Image size from images/ beside it when present (else 1024×768). The world is
+// camera 0's frame: up is estimated as the normal of the camera ring, the floor as the lowest point of a
+// coarse visual hull of silhouettes/ beside it, units "dm"; the rig's comment says so.
 Rig read_tsinghua_calib(const std::string& path);
 // One 3×4 projection matrix per camera (the MIT set's Camera<c>.Pmat.cal: 3 lines of 4 numbers),
 // decomposed into K (positive diagonal), R (a rotation) and t with K[R|t] = P up to scale.

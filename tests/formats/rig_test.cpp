@@ -275,7 +275,14 @@ TEST(RigData, Tsinghua) {
     }
   }
   EXPECT_EQ(rig.units, "dm");
-  EXPECT_EQ(rig.up, Eigen::Vector3d(0, -1, 0));
+  // Camera 0 looks down at the floor: the ring's normal is some 24° from its −y.
+  const double tilt = std::acos(-rig.up.y()) * 180 / M_PI;
+  EXPECT_GT(tilt, 15);
+  EXPECT_LT(tilt, 35);
+  // The person's feet are on the floor: below camera 0 by some 10 to 25 dm.
+  EXPECT_LT(rig.floor, -10);
+  EXPECT_GT(rig.floor, -25);
+  EXPECT_NE(rig.comment.find("visual hull"), std::string::npos);
 }
 
 TEST(RigData, MitProjectionMatrices) {
