@@ -4,7 +4,9 @@ add_executable(gv-testgen
   main.cpp
   mesh.cpp
   registry.cpp
+  rig.cpp
 )
 target_compile_options(gv-testgen PRIVATE ${GV_WARNINGS})
 target_link_libraries(gv-testgen PRIVATE gv_shared)
 target_link_libraries(gv-testgen PRIVATE gv_format_mesh)
+target_link_libraries(gv-testgen PRIVATE gv_format_rig)
