@@ -5,3 +5,4 @@ gv_add_library(gv_format_capture SOURCES capture.cpp LIBS gv_format_rig opencv_c
 gv_add_library(gv_format_mesh SOURCES mesh.cpp LIBS OpenMeshCore)
 gv_add_library(gv_format_geometry_image SOURCES geometry_image.cpp LIBS OpenImageIO::OpenImageIO)
 gv_add_library(gv_format_geometry_video SOURCES geometry_video.cpp LIBS gv_format_geometry_image PkgConfig::LIBAV)
+gv_add_library(gv_format_volume SOURCES volume.cpp LIBS OpenVDB::openvdb)
