@@ -1,0 +1,1 @@
+gv_add_unit_test(test_mc SOURCES marching_cubes_test.cpp LIBS gv_mc)
