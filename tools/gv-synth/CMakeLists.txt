@@ -1,0 +1,11 @@
+gv_add_library(gv_synth SOURCES
+  actor.cpp
+  marching_tetrahedra.cpp
+  motion.cpp
+  pose.cpp
+  render.cpp
+  studio.cpp
+  synth.cpp
+  texture.cpp
+  LIBS gv_format_rig gv_format_mesh gv_format_capture opencv_core opencv_imgcodecs)
+gv_add_tool(SOURCES main.cpp LIBS gv_synth)

@@ -1,0 +1,304 @@
+#include "tools/gv-synth/motion.h"
+
+#include "libshared/error.h"
+#include "tools/gv-synth/noise.h"
+
+#include <Eigen/Geometry>
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+
+namespace gv::synth {
+
+const std::vector<std::string>& motion_names() {
+  static const std::vector<std::string> names = {"idle",      "walk",      "jog",      "kick",
+                                                 "idle-walk", "walk-idle", "walk-jog", "jog-walk"};
+  return names;
+}
+
+bool is_motion(const std::string& name) {
+  const auto& n = motion_names();
+  return std::find(n.begin(), n.end(), name) != n.end();
+}
+
+namespace {
+
+using Eigen::Vector3d;
+constexpr double kTau = 2 * M_PI;
+
+// Joint angles in radians (flexion forward is positive), offsets of the pelvis in metres.
+struct Angles {
+  double sway = 0, surge = 0, twist = 0, tilt = 0, lean = 0, spine_twist = 0, head_yaw = 0, head_pitch = 0;
+  double hip[2] = {0, 0}, abduction[2] = {0, 0}, knee[2] = {0, 0}, ankle[2] = {0, 0}, shoulder[2] = {0, 0},
+         elbow[2] = {0, 0};
+};
+
+Angles lerp(const Angles& a, const Angles& b, double w) {
+  auto m = [w](double x, double y) { return x + w * (y - x); };
+  Angles r;
+  r.sway = m(a.sway, b.sway);
+  r.surge = m(a.surge, b.surge);
+  r.twist = m(a.twist, b.twist);
+  r.tilt = m(a.tilt, b.tilt);
+  r.lean = m(a.lean, b.lean);
+  r.spine_twist = m(a.spine_twist, b.spine_twist);
+  r.head_yaw = m(a.head_yaw, b.head_yaw);
+  r.head_pitch = m(a.head_pitch, b.head_pitch);
+  for (int s = 0; s < 2; ++s) {
+    r.hip[s] = m(a.hip[s], b.hip[s]);
+    r.abduction[s] = m(a.abduction[s], b.abduction[s]);
+    r.knee[s] = m(a.knee[s], b.knee[s]);
+    r.ankle[s] = m(a.ankle[s], b.ankle[s]);
+    r.shoulder[s] = m(a.shoulder[s], b.shoulder[s]);
+    r.elbow[s] = m(a.elbow[s], b.elbow[s]);
+  }
+  return r;
+}
+
+double smoothstep(double u) {
+  u = std::clamp(u, 0.0, 1.0);
+  return u * u * (3 - 2 * u);
+}
+// ∫₀ᵘ smoothstep: what a speed or a phase rate that eases from one value to another integrates to.
+double smoothstep_integral(double u) {
+  if (u <= 0) return 0;
+  if (u >= 1) return 0.5 + (u - 1);
+  return u * u * u - 0.5 * u * u * u * u;
+}
+// Rises from 0 at a to 1 at m and falls back to 0 at b.
+double pulse(double u, double a, double m, double b) {
+  return u < m ? smoothstep((u - a) / (m - a)) : 1 - smoothstep((u - m) / (b - m));
+}
+
+// What a seed changes: cycle lengths in frames, speeds in metres a frame, amplitudes.
+struct Timing {
+  int idle = 50, walk = 28, jog = 18, kick = 40, transition = 32;
+  double walk_speed = 1.3 / kFrameRate, jog_speed = 2.6 / kFrameRate;
+  double gain = 1, leg_length = 0.9;
+};
+
+Timing make_timing(const Actor& actor, std::uint64_t seed) {
+  Random rng(mix(seed, 0x7141));
+  Timing t;
+  t.idle = rng.integer(46, 54);
+  t.walk = rng.integer(26, 30);
+  t.jog = rng.integer(17, 19);
+  t.kick = rng.integer(38, 42);
+  t.transition = rng.integer(30, 34);
+  t.gain = rng.uniform(0.9, 1.1);
+  double scale = actor.height / 1.75;
+  t.walk_speed = rng.uniform(1.2, 1.4) * scale / kFrameRate;
+  t.jog_speed = rng.uniform(2.4, 2.8) * scale / kFrameRate;
+  t.leg_length = actor.bones[kThighL].head.z() - actor.bones[kFootL].head.z();
+  return t;
+}
+
+Angles idle(const Timing& T, double t) {
+  double p = kTau * t / T.idle, g = T.gain;
+  Angles a;
+  a.sway = 0.012 * g * std::sin(p);
+  a.tilt = -0.02 * g * std::sin(p);
+  a.lean = 0.02 + 0.015 * std::sin(2 * p);
+  a.head_yaw = 0.15 * g * std::sin(p + 0.5);
+  a.head_pitch = 0.03 * std::sin(2 * p);
+  for (int s = 0; s < 2; ++s) {
+    double side = s == 0 ? 1 : -1;
+    a.hip[s] = 0.03 + 0.02 * side * std::sin(p);
+    a.knee[s] = 0.06 + 0.04 * side * std::sin(p);
+    a.ankle[s] = 0.03;
+    a.shoulder[s] = 0.05 * g * std::sin(p + side);
+    a.elbow[s] = 0.15 + 0.05 * std::sin(2 * p + side);
+  }
+  return a;
+}
+
+// A gait whose stance foot stays put: the hip's swing covers the ground the root travels in a step.
+Angles gait(const Timing& T, double phase, double speed, double cycle, double knee_lift, double arm, double elbow,
+            double lean) {
+  double stride = speed * cycle / (kTau * T.leg_length);
+  double g = T.gain;
+  Angles a;
+  a.sway = 0.02 * std::sin(kTau * phase);
+  a.surge = 0.01 * std::sin(2 * kTau * phase);
+  a.twist = -0.08 * g * std::sin(kTau * phase);
+  a.spine_twist = 0.1 * g * std::sin(kTau * phase);
+  a.tilt = 0.03 * std::sin(kTau * phase);
+  a.lean = lean;
+  for (int s = 0; s < 2; ++s) {
+    double p = kTau * (phase + 0.5 * s);
+    double swing = std::max(0.0, std::cos(p - 0.3));
+    a.hip[s] = 0.05 + stride * std::sin(p) + 0.2 * knee_lift * swing * swing;
+    a.knee[s] = 0.1 + knee_lift * swing * swing;
+    a.ankle[s] = 0.2 * std::cos(p);
+    a.shoulder[s] = -arm * g * std::sin(p);
+    a.elbow[s] = elbow + 0.15 * std::max(0.0, -std::sin(p));
+  }
+  return a;
+}
+
+Angles walk(const Timing& T, double phase) {
+  return gait(T, phase, T.walk_speed, T.walk, 0.6, 0.3, 0.3, 0.04);
+}
+Angles jog(const Timing& T, double phase) { return gait(T, phase, T.jog_speed, T.jog, 1.05, 0.45, 1.2, 0.12); }
+
+Angles kick(const Timing& T, double t) {
+  Angles a = idle(T, t);
+  double u = std::clamp(t / T.kick, 0.0, 1.0);
+  double windup = pulse(u, 0.1, 0.32, 0.45), strike = pulse(u, 0.38, 0.55, 0.85), stance = pulse(u, 0.0, 0.25, 0.95);
+  a.sway += 0.04 * stance;
+  a.lean += -0.12 * strike;
+  a.hip[1] += -0.35 * windup + 1.15 * T.gain * strike;
+  a.knee[1] += 1.1 * windup + 0.2 * pulse(u, 0.55, 0.7, 0.9);
+  a.ankle[1] += -0.3 * strike;
+  a.shoulder[1] += -0.4 * strike;
+  a.shoulder[0] += 0.4 * strike;
+  a.elbow[0] += 0.3 * strike;
+  return a;
+}
+
+// A motion at any time t (in frames, fractional and negative allowed: before frame 0 a motion is its
+// first gait going on, which is what warms the hem's spring up).
+struct Sample {
+  Angles angles;
+  double x = 0;    // root travel along +x since t = 0
+  double lift = 0; // flight of a jog above the floor
+};
+
+double jog_lift(double phase) { return 0.03 * (0.5 - 0.5 * std::cos(2 * kTau * phase)); }
+
+std::function<Sample(double)> motion_function(const std::string& name, const Timing& T) {
+  const double L = T.transition;
+  if (name == "idle") return [=](double t) { return Sample{idle(T, t), 0, 0}; };
+  if (name == "walk") return [=](double t) { return Sample{walk(T, t / T.walk), T.walk_speed * t, 0}; };
+  if (name == "jog")
+    return [=](double t) { return Sample{jog(T, t / T.jog), T.jog_speed * t, jog_lift(t / T.jog)}; };
+  if (name == "kick") return [=](double t) { return Sample{kick(T, t), 0, 0}; };
+  if (name == "idle-walk")
+    return [=](double t) {
+      double w = smoothstep(t / L);
+      return Sample{lerp(idle(T, t), walk(T, t / T.walk), w), T.walk_speed * L * smoothstep_integral(t / L), 0};
+    };
+  if (name == "walk-idle")
+    return [=](double t) {
+      double w = smoothstep(t / L);
+      return Sample{lerp(walk(T, t / T.walk), idle(T, t), w), T.walk_speed * (t - L * smoothstep_integral(t / L)), 0};
+    };
+  // Between walk and jog the phase runs at a rate easing from one cycle to the other, so both gaits are
+  // evaluated in step.
+  bool up = name == "walk-jog";
+  double ra = 1.0 / (up ? T.walk : T.jog), rb = 1.0 / (up ? T.jog : T.walk);
+  double va = up ? T.walk_speed : T.jog_speed, vb = up ? T.jog_speed : T.walk_speed;
+  return [=](double t) {
+    double w = smoothstep(t / L), W = L * smoothstep_integral(t / L);
+    double phase = ra * t + (rb - ra) * W;
+    Angles a = lerp(walk(T, phase), jog(T, phase), up ? w : 1 - w);
+    return Sample{a, va * t + (vb - va) * W, (up ? w : 1 - w) * jog_lift(phase)};
+  };
+}
+
+Eigen::Matrix3d rot(const Vector3d& axis, double angle) { return Eigen::AngleAxisd(angle, axis).toRotationMatrix(); }
+
+// Joint angles to a pose whose lowest sole point touches the floor, plus a jog's flight.
+Pose to_pose(const Actor& actor, const Sample& s, double root_x) {
+  const Angles& a = s.angles;
+  const Vector3d X = Vector3d::UnitX(), Y = Vector3d::UnitY(), Z = Vector3d::UnitZ();
+  Pose pose;
+  pose.rotation[kPelvis] = rot(Z, a.twist) * rot(X, a.tilt);
+  pose.rotation[kSpine] = rot(Y, a.lean) * rot(Z, a.spine_twist * 0.5);
+  pose.rotation[kChest] = rot(Z, a.spine_twist * 0.5);
+  pose.rotation[kHead] = rot(Z, a.head_yaw) * rot(Y, a.head_pitch);
+  const int thigh[2] = {kThighL, kThighR}, shin[2] = {kShinL, kShinR}, foot[2] = {kFootL, kFootR};
+  const int upper[2] = {kUpperArmL, kUpperArmR}, fore[2] = {kForearmL, kForearmR};
+  for (int side = 0; side < 2; ++side) {
+    double y = side == 0 ? 1 : -1;
+    pose.rotation[std::size_t(thigh[side])] = rot(Y, -a.hip[side]) * rot(X, y * a.abduction[side]);
+    pose.rotation[std::size_t(shin[side])] = rot(Y, a.knee[side]);
+    pose.rotation[std::size_t(foot[side])] = rot(Y, -a.ankle[side]);
+    pose.rotation[std::size_t(upper[side])] = rot(Y, -a.shoulder[side]);
+    pose.rotation[std::size_t(fore[side])] = rot(Y, -a.elbow[side]);
+  }
+  pose.root = Vector3d(root_x + a.surge, a.sway, actor.bones[kPelvis].head.z());
+  auto G = bone_transforms(actor, pose);
+  const double s_ = actor.height / 1.75;
+  double lowest = 1e9;
+  for (int side = 0; side < 2; ++side) {
+    const Bone& f = actor.bones[std::size_t(foot[side])];
+    for (const Vector3d& p : {Vector3d(f.head.x() - 0.07 * s_, f.head.y(), 0), Vector3d(f.tail.x(), f.tail.y(), 0),
+                              Vector3d(f.tail.x() + 0.03 * s_, f.tail.y(), 0.01 * s_)})
+      lowest = std::min(lowest, (G[std::size_t(foot[side])] * p).z());
+  }
+  pose.root.z() += s.lift - lowest;
+  return pose;
+}
+
+// The hem lags behind the pelvis: d'' = −ω²d − 2ζωd' − p'' (p the pelvis, vertical motion damped to a
+// third), integrated from a long warm-up so that a cyclic motion's hem is in its periodic steady state.
+std::vector<Vector3d> swing_hem(const Actor& actor, const std::function<Pose(double)>& pose_at, int frames,
+                                int warmup_frames) {
+  const int substeps = 8;
+  const double dt = 1.0 / (kFrameRate * substeps), h = 0.25;
+  const double omega = kTau * actor.hem_frequency, zeta = actor.hem_damping;
+  auto pelvis = [&](double t) { return pose_at(t).root; };
+  auto acceleration = [&](double t) {
+    Vector3d a = (pelvis(t + h) - 2 * pelvis(t) + pelvis(t - h)) * (kFrameRate * kFrameRate / (h * h));
+    a.z() /= 3;
+    return a;
+  };
+  std::vector<Vector3d> hem(static_cast<std::size_t>(frames));
+  Vector3d d = Vector3d::Zero(), v = Vector3d::Zero();
+  for (long step = -long(warmup_frames) * substeps; step < long(frames) * substeps; ++step) {
+    if (step >= 0 && step % substeps == 0) {
+      Vector3d out = d;
+      const double limit = 0.05 * actor.height / 1.75;
+      if (out.norm() > limit) out *= limit / out.norm();
+      hem[std::size_t(step / substeps)] = out;
+    }
+    double t = double(step) / substeps;
+    v += dt * (-omega * omega * d - 2 * zeta * omega * v - acceleration(t));
+    d += dt * v;
+  }
+  return hem;
+}
+
+} // namespace
+
+Vector3d heel(const Actor& actor, const Pose& pose, int side) {
+  const Bone& f = actor.bones[std::size_t(side == 0 ? kFootL : kFootR)];
+  auto G = bone_transforms(actor, pose);
+  return G[std::size_t(side == 0 ? kFootL : kFootR)] * Vector3d(f.head.x() - 0.07 * actor.height / 1.75, f.head.y(), 0);
+}
+
+Motion make_motion(const Actor& actor, const std::string& name, std::uint64_t seed, int frames) {
+  if (!is_motion(name)) throw Error("", "unknown motion '" + name + "'");
+  Timing T = make_timing(actor, seed);
+  auto f = motion_function(name, T);
+  Motion m;
+  m.name = name;
+  if (name == "idle") m.cycle = T.idle;
+  if (name == "walk") m.cycle = T.walk;
+  if (name == "jog") m.cycle = T.jog;
+  m.natural_frames = m.cycle ? m.cycle : name == "kick" ? T.kick : T.transition;
+  if (frames <= 0) frames = m.natural_frames;
+  // Centre the travel of the natural length on the capture volume.
+  double centre = 0.5 * (f(0).x + f(m.natural_frames).x);
+  m.cycle_displacement = Vector3d(m.cycle ? f(m.cycle).x - f(0).x : 0, 0, 0);
+  auto pose_at = [&](double t) { return to_pose(actor, f(t), f(t).x - centre); };
+
+  int first_cycle = name == "jog" || name == "jog-walk" ? T.jog : name.rfind("walk", 0) == 0 ? T.walk : T.idle;
+  auto hem = swing_hem(actor, pose_at, frames, 20 * first_cycle);
+  for (int i = 0; i < frames; ++i) {
+    Pose p = pose_at(i);
+    p.hem = hem[std::size_t(i)];
+    m.poses.push_back(p);
+  }
+  // A heel strike: the heel is on the floor now and was not a frame ago.
+  const double contact = 0.01 * actor.height / 1.75;
+  for (int side = 0; side < 2; ++side)
+    for (int i = 0; i < frames; ++i)
+      if (heel(actor, m.poses[std::size_t(i)], side).z() < contact && heel(actor, pose_at(i - 1), side).z() >= contact)
+        m.heel_strikes[std::size_t(side)].push_back(i);
+  return m;
+}
+
+} // namespace gv::synth
