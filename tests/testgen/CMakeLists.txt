@@ -1,6 +1,7 @@
 # gv-testgen: generators of test inputs. Each generator is one source file here; add it to the list.
 add_executable(gv-testgen
   diff.cpp
+  limbs.cpp
   main.cpp
   mesh.cpp
   registry.cpp

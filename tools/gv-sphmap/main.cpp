@@ -19,9 +19,10 @@ struct Options {
 
 int run(const Options& o) {
   gv::Mesh mesh;
+  gv::MeshContents contents;
   {
     gv::Timer timer("read");
-    mesh = gv::read_mesh(o.input);
+    mesh = gv::read_mesh(o.input, &contents);
   }
   if (o.repair) {
     std::string changed = gv::sphmap::repair_mesh(mesh, o.max_hole);
@@ -56,13 +57,13 @@ int run(const Options& o) {
       mesh.set_point(v, sphere[v.idx()]);
       mesh.set_normal(v, sphere[v.idx()]);
     }
-    gv::write_mesh(mesh, o.output);
+    gv::write_mesh(mesh, o.output, contents.colours);
     return 0;
   }
   OpenMesh::VPropHandleT<OpenMesh::Vec3d> handle;
   if (!mesh.get_property_handle(handle, gv::kSphereProperty)) mesh.add_property(handle, gv::kSphereProperty);
   for (auto v : mesh.vertices()) mesh.property(handle, v) = sphere[v.idx()];
-  gv::write_mesh(mesh, o.output);
+  gv::write_mesh(mesh, o.output, contents.colours);
   return 0;
 }
 
