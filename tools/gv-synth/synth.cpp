@@ -135,7 +135,6 @@ std::vector<Shadow> shadows(const Actor& actor, const Pose& pose) {
 
 void synthesize(const SynthOptions& options) {
   check(options);
-  Timer total("total");
   std::vector<std::string> motions = options.motions.empty() ? motion_names() : options.motions;
   if (options.output.empty()) throw UsageError("-o DIR is required");
   fs::path dir = fs::path(options.output).lexically_normal();

@@ -1,0 +1,98 @@
+gv-key(1)
+
+# NAME
+
+gv-key - chroma-key the person out of blue- or green-screen images
+
+# SYNOPSIS
+
+*gv-key* _CAPTURE_ *--motion* _M_ *--frame* _F_ [_options_]
+
+*gv-key* _IMAGE_ *-o* _MASK_ [_options_]
+
+# DESCRIPTION
+
+*gv-key* writes the mask of the person (8-bit PNG, 255 = person) that *gv-hull* carves with. Given a
+capture folder it keys one frame of one motion in every camera and writes
+_CAPTURE_/_M_/mask/<camera>/_F_.png; given an image it writes one mask.
+
+The backdrop is estimated from the image's border (or taken from a clean plate): the chromaticity of its
+bright pixels (mean and covariance, outliers such as LED points trimmed) must be blue or green, and if a
+good share of the border is dark (a dark wall, as in the Tsinghua dome) dark pixels count as backdrop
+too. A pixel is backdrop when its chromaticity is close to the screen's and its brightness is at least
+*--shadow* times the screen's, so shadows on the floor stay backdrop. Then an opening removes specks, a
+closing fills cracks, the largest connected component is the person, small holes are filled, and along
+the outline each pixel's coverage is estimated from the nearby person and backdrop colours: a pixel is
+person when at least half of it is.
+
+An image whose border is not a backdrop at all is refused with a message that says what colour the
+border is, rather than written as an empty or full mask.
+
+# OPTIONS
+
+*-o, --output* _MASK_
+	The mask to write, when _INPUT_ is one image.
+
+*--motion* _M_, *--frame* _F_
+	The motion and frame to key, when _INPUT_ is a capture folder.
+
+*--plate* _P_
+	A clean plate (the empty studio): an image file, or for a capture the motion whose frame 0 shows
+	the empty studio in every camera.
+
+*--screen* blue|green|auto
+	The screen's colour; auto (the default) takes whichever the border shows.
+
+*--border* _FRACTION_
+	Width of the border band that shows the backdrop, as a fraction of the smaller image side
+	(default 0.03).
+
+*--threshold* _SIGMAS_
+	Chroma distance from the screen, in its standard deviations, beyond which a pixel is person
+	(default 6).
+
+*--shadow* _FRACTION_
+	The darkest fraction of the screen's brightness still taken for screen (default 0.3).
+
+*--dark* _LEVEL_
+	Brightness from 0 to 1 below which a pixel belongs to a dark wall when the border shows one
+	(default 0.16).
+
+*--open* _PIXELS_, *--close* _PIXELS_
+	Radii of the morphological opening and closing (defaults 1 and 2).
+
+*--holes* _FRACTION_
+	Holes in the person smaller than this fraction of the image are filled (default 0.002).
+
+*--no-refine*
+	Skip the coverage estimate along the outline.
+
+*-q, --quiet*, *-v, --verbose*, *--threads* _N_, *--stats* _FILE_, *-h, --help*, *--version*
+	As for every gv tool; *--threads* bounds the cameras keyed at once.
+
+# EXIT STATUS
+
+*0*
+	The masks were written.
+
+*1*
+	Bad input: a missing or unreadable image, a border that is not a backdrop, an image where
+	nothing (or everything) stands out from the backdrop. With a capture each bad camera is
+	reported, then the run fails.
+
+*2*
+	Bad usage: a capture without *--motion* and *--frame*, an image without *-o*, a value out of range.
+
+# EXAMPLES
+
+Key frame 12 of the walk in every camera:
+
+	gv-key capture --motion walk --frame 12
+
+One image, against a green floor and a dark wall:
+
+	gv-key WD2_0_00020.png -o mask.png
+
+# SEE ALSO
+
+*gv-synth*(1), *gv-hull*(1)

@@ -1,0 +1,2 @@
+gv_add_library(gv_key SOURCES key.cpp LIBS opencv_core opencv_imgproc)
+gv_add_tool(SOURCES main.cpp LIBS gv_key gv_format_capture opencv_imgcodecs)

@@ -1,0 +1,213 @@
+#include "tools/gv-key/key.h"
+
+#include "libshared/error.h"
+
+#include <Eigen/Dense>
+#include <opencv2/imgproc.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <vector>
+
+namespace gv::key {
+
+namespace {
+
+// Chromaticity (r, g) = (R, G) / (R + G + B) and brightness (R + G + B) / 765 of a BGR pixel.
+Eigen::Vector2d chroma(const cv::Vec3b& p) {
+  double s = double(p[0]) + p[1] + p[2] + 3;
+  return Eigen::Vector2d((p[2] + 1) / s, (p[1] + 1) / s);
+}
+double brightness(const cv::Vec3b& p) { return (double(p[0]) + p[1] + p[2]) / 765; }
+
+struct Backdrop {
+  bool screen = false;     // a blue or green screen is in the border
+  bool dark = false;       // and/or a dark wall
+  Eigen::Vector2d mean;    // the screen's chromaticity
+  Eigen::Matrix2d inverse; // inverse of its covariance
+  double brightness = 0;   // the screen's median brightness
+};
+
+std::vector<cv::Vec3b> border_pixels(const cv::Mat& image, double fraction) {
+  int w = std::max(2, int(std::lround(fraction * std::min(image.cols, image.rows))));
+  std::vector<cv::Vec3b> px;
+  for (int y = 0; y < image.rows; ++y)
+    for (int x = 0; x < image.cols; ++x)
+      if (y < w || y >= image.rows - w || x < w || x >= image.cols - w) px.push_back(image.at<cv::Vec3b>(y, x));
+  return px;
+}
+
+std::string describe_colour(const Eigen::Vector2d& c) {
+  char s[96];
+  std::snprintf(s, sizeof s, "chromaticity r %.2f g %.2f b %.2f", c.x(), c.y(), 1 - c.x() - c.y());
+  return s;
+}
+
+Backdrop estimate(const cv::Mat& image, const KeyOptions& o, const std::string& file) {
+  auto px = border_pixels(image, o.border);
+  std::vector<Eigen::Vector2d> bright;
+  std::vector<double> level;
+  for (const auto& p : px)
+    if (brightness(p) >= o.dark) {
+      bright.push_back(chroma(p));
+      level.push_back(brightness(p));
+    }
+  Backdrop b;
+  b.dark = double(px.size() - bright.size()) >= 0.2 * double(px.size());
+  if (bright.size() >= std::max<std::size_t>(16, px.size() / 10)) {
+    // Mean and covariance, trimmed of what is not screen (LEDs, a foot at the border) in a few rounds.
+    std::vector<bool> inlier(bright.size(), true);
+    for (int round = 0; round < 4; ++round) {
+      Eigen::Vector2d mean = Eigen::Vector2d::Zero();
+      Eigen::Matrix2d cov = Eigen::Matrix2d::Zero();
+      double n = 0;
+      for (std::size_t i = 0; i < bright.size(); ++i)
+        if (inlier[i]) mean += bright[i], ++n;
+      mean /= n;
+      for (std::size_t i = 0; i < bright.size(); ++i)
+        if (inlier[i]) cov += (bright[i] - mean) * (bright[i] - mean).transpose();
+      cov = cov / n + 1e-4 * Eigen::Matrix2d::Identity();
+      b.mean = mean;
+      b.inverse = cov.inverse();
+      for (std::size_t i = 0; i < bright.size(); ++i) {
+        Eigen::Vector2d d = bright[i] - mean;
+        inlier[i] = d.dot(b.inverse * d) < 9;
+      }
+    }
+    std::vector<double> kept;
+    for (std::size_t i = 0; i < bright.size(); ++i)
+      if (inlier[i]) kept.push_back(level[i]);
+    std::nth_element(kept.begin(), kept.begin() + long(kept.size() / 2), kept.end());
+    b.brightness = kept[kept.size() / 2];
+    double r = b.mean.x(), g = b.mean.y(), bl = 1 - r - g;
+    bool blue = bl > 0.4 && bl > r + 0.1 && bl > g + 0.05, green = g > 0.4 && g > r + 0.05 && g > bl + 0.05;
+    b.screen = o.screen == "blue" ? blue : o.screen == "green" ? green : blue || green;
+    if (!b.screen && !(b.dark && double(bright.size()) < 0.5 * double(px.size())))
+      throw Error(file, "the image border is not a " + (o.screen == "auto" ? std::string("blue or green") : o.screen) +
+                            " backdrop (" + describe_colour(b.mean) + ")");
+  }
+  if (!b.screen && !b.dark) throw Error(file, "the image border is neither a blue or green screen nor a dark wall");
+  return b;
+}
+
+cv::Mat classify(const cv::Mat& image, const KeyOptions& o, const Backdrop& b) {
+  cv::Mat person(image.size(), CV_8UC1);
+  const double limit = o.threshold * o.threshold;
+  for (int y = 0; y < image.rows; ++y)
+    for (int x = 0; x < image.cols; ++x) {
+      const auto& p = image.at<cv::Vec3b>(y, x);
+      double level = brightness(p);
+      bool backdrop = b.dark && level < o.dark;
+      if (!backdrop && b.screen && level >= o.shadow * b.brightness) {
+        Eigen::Vector2d d = chroma(p) - b.mean;
+        backdrop = d.dot(b.inverse * d) < limit;
+      }
+      person.at<unsigned char>(y, x) = backdrop ? 0 : 255;
+    }
+  return person;
+}
+
+// With a clean plate the backdrop is known pixel by pixel: the same chroma test against the plate's own
+// pixel, and the same shadow tolerance on brightness.
+cv::Mat classify_with_plate(const cv::Mat& image, const KeyOptions& o, const cv::Mat& plate) {
+  cv::Mat person(image.size(), CV_8UC1);
+  const double sigma = 0.01;
+  for (int y = 0; y < image.rows; ++y)
+    for (int x = 0; x < image.cols; ++x) {
+      const auto& p = image.at<cv::Vec3b>(y, x);
+      const auto& q = plate.at<cv::Vec3b>(y, x);
+      double ratio = (brightness(p) + 0.01) / (brightness(q) + 0.01);
+      bool same = (chroma(p) - chroma(q)).norm() < o.threshold * sigma && ratio >= o.shadow && ratio <= 1.5;
+      int diff = std::max({std::abs(p[0] - q[0]), std::abs(p[1] - q[1]), std::abs(p[2] - q[2])});
+      person.at<unsigned char>(y, x) = same || diff < 12 ? 0 : 255;
+    }
+  return person;
+}
+
+cv::Mat largest_component(const cv::Mat& mask, const std::string& file) {
+  cv::Mat labels, stats, centroids;
+  int n = cv::connectedComponentsWithStats(mask, labels, stats, centroids, 8, CV_32S);
+  int best = 0;
+  for (int i = 1; i < n; ++i)
+    if (best == 0 || stats.at<int>(i, cv::CC_STAT_AREA) > stats.at<int>(best, cv::CC_STAT_AREA)) best = i;
+  double area = best ? stats.at<int>(best, cv::CC_STAT_AREA) : 0;
+  if (area < 5e-4 * double(mask.total())) throw Error(file, "nothing in the image stands out from the backdrop");
+  if (area > 0.9 * double(mask.total())) throw Error(file, "almost nothing in the image looks like the backdrop");
+  return labels == best;
+}
+
+void fill_small_holes(cv::Mat& mask, double fraction) {
+  cv::Mat holes = 255 - mask, labels, stats, centroids;
+  int n = cv::connectedComponentsWithStats(holes, labels, stats, centroids, 4, CV_32S);
+  for (int i = 1; i < n; ++i) {
+    int x = stats.at<int>(i, cv::CC_STAT_LEFT), y = stats.at<int>(i, cv::CC_STAT_TOP);
+    int w = stats.at<int>(i, cv::CC_STAT_WIDTH), h = stats.at<int>(i, cv::CC_STAT_HEIGHT);
+    bool touches_border = x == 0 || y == 0 || x + w == mask.cols || y + h == mask.rows;
+    if (!touches_border && stats.at<int>(i, cv::CC_STAT_AREA) < fraction * double(mask.total())) mask.setTo(255, labels == i);
+  }
+}
+
+// Half-coverage along the outline: each pixel of a thin band around it is unmixed against the mean
+// colours of the sure person and sure backdrop pixels near it.
+void refine_outline(cv::Mat& mask, const cv::Mat& image) {
+  cv::Mat kernel = cv::getStructuringElement(cv::MORPH_RECT, cv::Size(3, 3));
+  cv::Mat sure_person, sure_backdrop;
+  cv::erode(mask, sure_person, kernel, cv::Point(-1, -1), 2);
+  cv::erode(255 - mask, sure_backdrop, kernel, cv::Point(-1, -1), 2);
+  cv::Mat colour, wp, wb, fp, fb;
+  image.convertTo(colour, CV_32FC3);
+  sure_person.convertTo(wp, CV_32F, 1.0 / 255);
+  sure_backdrop.convertTo(wb, CV_32F, 1.0 / 255);
+  cv::Mat cp, cb, wp3, wb3;
+  cv::merge(std::vector<cv::Mat>{wp, wp, wp}, wp3);
+  cv::merge(std::vector<cv::Mat>{wb, wb, wb}, wb3);
+  const cv::Size window(11, 11);
+  cv::boxFilter(colour.mul(wp3), fp, -1, window, cv::Point(-1, -1), false);
+  cv::boxFilter(colour.mul(wb3), fb, -1, window, cv::Point(-1, -1), false);
+  cv::boxFilter(wp, cp, -1, window, cv::Point(-1, -1), false);
+  cv::boxFilter(wb, cb, -1, window, cv::Point(-1, -1), false);
+  cv::Mat out = mask.clone();
+  for (int y = 0; y < mask.rows; ++y)
+    for (int x = 0; x < mask.cols; ++x) {
+      if (sure_person.at<unsigned char>(y, x) || sure_backdrop.at<unsigned char>(y, x)) continue;
+      float np = cp.at<float>(y, x), nb = cb.at<float>(y, x);
+      if (np < 0.5f || nb < 0.5f) continue;
+      cv::Vec3f F = fp.at<cv::Vec3f>(y, x) / np, B = fb.at<cv::Vec3f>(y, x) / nb, C = colour.at<cv::Vec3f>(y, x);
+      cv::Vec3f FB = F - B;
+      double contrast = FB.dot(FB);
+      if (contrast < 400) continue;
+      double alpha = (C - B).dot(FB) / contrast;
+      out.at<unsigned char>(y, x) = alpha >= 0.5 ? 255 : 0;
+    }
+  mask = out;
+}
+
+} // namespace
+
+cv::Mat key(const cv::Mat& image, const KeyOptions& o, const cv::Mat& plate, const std::string& file) {
+  if (image.empty() || image.type() != CV_8UC3) throw Error(file, "not an 8-bit colour image");
+  cv::Mat mask;
+  if (!plate.empty()) {
+    if (plate.size() != image.size() || plate.type() != CV_8UC3)
+      throw Error(file, "the clean plate's size or type differs from the image's");
+    mask = classify_with_plate(image, o, plate);
+  } else {
+    mask = classify(image, o, estimate(image, o, file));
+  }
+  if (o.open > 0)
+    cv::morphologyEx(mask, mask, cv::MORPH_OPEN,
+                     cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(2 * o.open + 1, 2 * o.open + 1)));
+  if (o.close > 0)
+    cv::morphologyEx(mask, mask, cv::MORPH_CLOSE,
+                     cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(2 * o.close + 1, 2 * o.close + 1)));
+  mask = largest_component(mask, file);
+  fill_small_holes(mask, o.holes);
+  if (o.refine) {
+    refine_outline(mask, image);
+    mask = largest_component(mask, file);
+  }
+  return mask;
+}
+
+} // namespace gv::key

@@ -1,0 +1,118 @@
+// gv-key: masks of the person in blue- or green-screen images, one image or every camera of a capture
+// frame.
+#include "formats/capture.h"
+#include "libshared/atomic_output.h"
+#include "libshared/cli.h"
+#include "libshared/error.h"
+#include "libshared/parallel_for.h"
+#include "tools/gv-key/key.h"
+
+#include <opencv2/imgcodecs.hpp>
+
+#include <filesystem>
+#include <iostream>
+#include <optional>
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct Options {
+  std::string input, output, motion, plate;
+  std::optional<int> frame;
+  gv::key::KeyOptions key;
+  bool no_refine = false;
+};
+
+cv::Mat read_image(const std::string& path) {
+  std::error_code ec;
+  if (!fs::exists(path, ec)) throw gv::Error(path, "no such file");
+  if (fs::is_directory(path, ec)) throw gv::Error(path, "is a folder, not an image");
+  cv::Mat image = cv::imread(path, cv::IMREAD_COLOR);
+  if (image.empty()) throw gv::Error(path, "not an image OpenCV can read (empty, truncated or another format)");
+  return image;
+}
+
+void write_mask(const cv::Mat& mask, const fs::path& path) {
+  std::error_code ec;
+  if (path.has_parent_path()) fs::create_directories(path.parent_path(), ec);
+  gv::AtomicOutput out(path);
+  if (!cv::imwrite(out.temp_path().string(), mask)) throw gv::Error(path.string(), "cannot write");
+  out.commit();
+}
+
+int key_image(const Options& o) {
+  if (o.output.empty()) throw gv::UsageError("-o MASK is required when INPUT is an image");
+  if (!o.motion.empty() || o.frame) throw gv::UsageError("--motion and --frame are for a capture folder");
+  cv::Mat plate = o.plate.empty() ? cv::Mat() : read_image(o.plate);
+  write_mask(gv::key::key(read_image(o.input), o.key, plate, o.input), o.output);
+  return 0;
+}
+
+// Every camera is keyed; each bad one is reported, then the run fails.
+int key_capture(const Options& o) {
+  if (o.motion.empty() || !o.frame) throw gv::UsageError("a capture folder needs --motion and --frame");
+  if (!o.output.empty()) throw gv::UsageError("-o is for one image; a capture's masks go to MOTION/mask/");
+  gv::Capture capture(o.input);
+  const auto& cameras = capture.rig().cameras;
+  std::vector<std::string> errors(cameras.size());
+  gv::parallel_for(cameras.size(), [&](std::size_t c) {
+    try {
+      int camera = int(c);
+      cv::Mat plate = o.plate.empty() ? cv::Mat() : capture.image(o.plate, camera, 0);
+      cv::Mat image = capture.image(o.motion, camera, *o.frame);
+      std::string file = capture.image_path(o.motion, camera, *o.frame).string();
+      write_mask(gv::key::key(image, o.key, plate, file), capture.mask_path(o.motion, camera, *o.frame));
+    } catch (const std::exception& e) {
+      errors[c] = e.what();
+    }
+  });
+  std::string last;
+  for (const auto& e : errors)
+    if (!e.empty()) {
+      if (!last.empty()) std::cerr << gv::tool_name() << ": " << last << "\n";
+      last = e;
+    }
+  if (!last.empty()) throw gv::Error("", last);
+  return 0;
+}
+
+} // namespace
+
+int main(int argc, char** argv) {
+  gv::Cli cli("gv-key", "Chroma-key the person out of blue- or green-screen images.");
+  Options o;
+  auto& app = cli.app();
+  auto& k = o.key;
+  app.add_option("INPUT", o.input, "An image, or a capture folder (with --motion and --frame)")->required();
+  app.add_option("-o,--output", o.output, "Mask to write (one image)");
+  app.add_option("--motion", o.motion, "Motion of the capture to key");
+  app.add_option("--frame", o.frame, "Frame of the capture to key");
+  app.add_option("--plate", o.plate, "Clean plate: an image, or for a capture the motion whose frame 0 is the empty studio");
+  app.add_option("--screen", k.screen, "Backdrop colour: blue, green or auto")
+      ->check(CLI::IsMember({"auto", "blue", "green"}))
+      ->capture_default_str();
+  app.add_option("--border", k.border, "Width of the border that shows the backdrop, fraction of the image")
+      ->check(CLI::Range(0.005, 0.25))
+      ->capture_default_str();
+  app.add_option("--threshold", k.threshold, "Chroma distance from the backdrop, in its standard deviations, beyond which a pixel is person")
+      ->check(CLI::Range(0.5, 100.0))
+      ->capture_default_str();
+  app.add_option("--shadow", k.shadow, "Darkest fraction of the backdrop's brightness still taken for backdrop")
+      ->check(CLI::Range(0.0, 1.0))
+      ->capture_default_str();
+  app.add_option("--dark", k.dark, "Brightness (0..1) below which a pixel belongs to a dark wall, if the border shows one")
+      ->check(CLI::Range(0.0, 1.0))
+      ->capture_default_str();
+  app.add_option("--open", k.open, "Radius in pixels of the opening that removes specks")->check(CLI::Range(0, 50))->capture_default_str();
+  app.add_option("--close", k.close, "Radius in pixels of the closing that fills cracks")->check(CLI::Range(0, 50))->capture_default_str();
+  app.add_option("--holes", k.holes, "Holes smaller than this fraction of the image are filled")
+      ->check(CLI::Range(0.0, 1.0))
+      ->capture_default_str();
+  app.add_flag("--no-refine", o.no_refine, "Skip the half-coverage estimate along the outline");
+  return cli.run(argc, argv, [&] {
+    o.key.refine = !o.no_refine;
+    std::error_code ec;
+    return fs::is_directory(o.input, ec) ? key_capture(o) : key_image(o);
+  });
+}
