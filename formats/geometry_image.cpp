@@ -135,6 +135,9 @@ void write_geometry_image(const GeometryImage& image, const std::string& path) {
   spec.attribute("gv:units", image.units);
   spec.attribute("gv:layout", "octahedral");
   spec.attribute("Software", provenance());
+  // OpenImageIO stamps the current time as the EXR's capDate unless one is given: an empty one keeps
+  // the bytes the same from one run to the next.
+  spec.attribute("DateTime", "");
 
   std::vector<float> pixels(count * nchannels);
   for (std::size_t i = 0; i < count; ++i) {

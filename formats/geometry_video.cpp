@@ -152,7 +152,7 @@ GeometryVideoHeader open_video(const std::string& path, Demuxer& demuxer) {
   if (std::filesystem::file_size(path, ec) == 0) throw Error(path, "empty file");
   const AVInputFormat* avi = av_find_input_format("avi");
   if (int e = avformat_open_input(&demuxer.format, path.c_str(), avi, nullptr); e < 0)
-    throw Error(path, "not an AVI file (" + av_message(e) + ")");
+    throw Error(path, "not a readable AVI file (" + av_message(e) + ")");
   AVDictionaryEntry* comment = av_dict_get(demuxer.format->metadata, "comment", nullptr, 0);
   if (!comment) throw Error(path, "not a gv geometry video (no comment tag with its header)");
   GeometryVideoHeader h = parse_header(comment->value, path);

@@ -8,9 +8,11 @@
 
 #include <Imath/half.h>
 
+#include <chrono>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <thread>
 
 namespace fs = std::filesystem;
 
@@ -107,6 +109,7 @@ TEST_F(GeometryImageFile, HeaderAndChannelFormats) {
 TEST_F(GeometryImageFile, ByteStable) {
   auto g = ellipsoid(17);
   gv::write_geometry_image(g, at("a.exr"));
+  std::this_thread::sleep_for(std::chrono::milliseconds(1100)); // a timestamp would differ now
   gv::write_geometry_image(g, at("b.exr"));
   EXPECT_EQ(read_bytes(at("a.exr")), read_bytes(at("b.exr")));
   EXPECT_EQ(std::distance(fs::directory_iterator(dir), fs::directory_iterator()), 2); // no temp left

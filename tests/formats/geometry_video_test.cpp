@@ -186,7 +186,7 @@ TEST_F(GeometryVideoFile, BadFiles) {
   write_bytes(at("empty.avi"), "");
   EXPECT_EQ(error_of(at("empty.avi")), "empty file");
   write_bytes(at("text.avi"), "this is no video\n");
-  EXPECT_EQ(error_of(at("text.avi")).rfind("not an AVI file", 0), 0u);
+  EXPECT_EQ(error_of(at("text.avi")).rfind("not a readable AVI file", 0), 0u);
 
   encode(at("clip.avi"), 33, 3, false);
   std::string bytes = read_bytes(at("clip.avi"));

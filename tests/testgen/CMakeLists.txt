@@ -1,5 +1,6 @@
 # gv-testgen: generators of test inputs. Each generator is one source file here; add it to the list.
 add_executable(gv-testgen
+  geometry_image.cpp
   diff.cpp
   limbs.cpp
   main.cpp
@@ -11,3 +12,4 @@ target_compile_options(gv-testgen PRIVATE ${GV_WARNINGS})
 target_link_libraries(gv-testgen PRIVATE gv_shared)
 target_link_libraries(gv-testgen PRIVATE gv_format_mesh)
 target_link_libraries(gv-testgen PRIVATE gv_format_rig)
+target_link_libraries(gv-testgen PRIVATE gv_format_geometry_image)
