@@ -1,0 +1,4 @@
+# Benchmark programs, run by scripts/bench. Each prints rows "name<TAB>value<TAB>unit" on stdout.
+add_executable(geometry_video_bench geometry_video_bench.cpp)
+target_compile_options(geometry_video_bench PRIVATE ${GV_WARNINGS})
+target_link_libraries(geometry_video_bench PRIVATE gv_format_geometry_video)
