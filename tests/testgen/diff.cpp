@@ -3,8 +3,11 @@
 //                              grid of squares cut into two triangles: the distance between two such cubes
 //                              is exact (HALF₂ − HALF₁ one way, √3 times that the other, at the corners)
 //   offset IN OUT.ply D        every vertex moved by D along its normal (the mesh's own, or computed)
+//   gim-offset IN OUT.exr G D  D added to the first channel of group G (P, N or RGB) of every pixel
+//   video OUT.avi IN.exr...    the images as a geometry video, quantised to 16 bits over their box
 #include "tests/testgen/testgen.h"
 
+#include "formats/geometry_video.h"
 #include "formats/mesh.h"
 
 #include <stdexcept>
@@ -13,6 +16,9 @@ namespace gv::testgen {
 namespace {
 
 using Vec = OpenMesh::Vec3d;
+
+constexpr const char* kUsage =
+    "cube OUT.ply HALF N | offset IN OUT.ply D | gim-offset IN OUT.exr P|N|RGB D | video OUT.avi IN.exr...";
 
 Mesh cube(double half, int n) {
   Mesh mesh;
@@ -40,6 +46,34 @@ Mesh cube(double half, int n) {
   return mesh;
 }
 
+void gim_offset(const std::string& in, const std::string& out, const std::string& group, double d) {
+  GeometryImage image = read_geometry_image(in);
+  auto& values = group == "P" ? image.position : group == "N" ? image.normal : image.colour;
+  if (group != "P" && group != "N" && group != "RGB") throw std::runtime_error("gim-offset: group P, N or RGB");
+  for (auto& v : values) v[0] += static_cast<float>(d);
+  write_geometry_image(image, out);
+}
+
+void video(const std::string& out, const std::vector<std::string>& frames) {
+  std::vector<GeometryImage> images;
+  Eigen::Vector3d lo = Eigen::Vector3d::Constant(INFINITY), hi = -lo;
+  for (const auto& f : frames) {
+    images.push_back(read_geometry_image(f));
+    for (const auto& p : images.back().position) {
+      lo = lo.cwiseMin(p.cast<double>());
+      hi = hi.cwiseMax(p.cast<double>());
+    }
+  }
+  GeometryVideoHeader header = geometry_video_quantisation(lo, hi, false, out);
+  header.size = images.front().size;
+  header.level = images.front().level();
+  header.frames = static_cast<int>(images.size());
+  header.colour = !images.front().colour.empty();
+  GeometryVideoWriter writer(out, header);
+  for (std::size_t i = 0; i < images.size(); ++i) writer.add(images[i], frames[i]);
+  writer.finish();
+}
+
 int run(const std::vector<std::string>& args) {
   if (args.size() == 4 && args[0] == "cube") {
     int n = std::stoi(args[3]);
@@ -52,13 +86,17 @@ int run(const std::vector<std::string>& args) {
     double d = std::stod(args[3]);
     for (auto v : mesh.vertices()) mesh.set_point(v, mesh.point(v) + d * mesh.normal(v));
     write_mesh(mesh, args[2], contents.colours);
+  } else if (args.size() == 5 && args[0] == "gim-offset") {
+    gim_offset(args[1], args[2], args[3], std::stod(args[4]));
+  } else if (args.size() >= 3 && args[0] == "video") {
+    video(args[1], std::vector<std::string>(args.begin() + 2, args.end()));
   } else {
-    throw std::runtime_error("usage: gv-testgen diff cube OUT.ply HALF N | offset IN OUT.ply D");
+    throw std::runtime_error("usage: gv-testgen diff " + std::string(kUsage));
   }
   return 0;
 }
 
-GV_TESTGEN("diff", "cube OUT.ply HALF N | offset IN OUT.ply D", run);
+GV_TESTGEN("diff", kUsage, run);
 
 } // namespace
 } // namespace gv::testgen

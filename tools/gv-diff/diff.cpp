@@ -1,5 +1,6 @@
 #include "tools/gv-diff/diff.h"
 
+#include "formats/geometry_image.h"
 #include "formats/mesh.h"
 #include "libshared/error.h"
 #include "tools/gv-diff/grade.h"
@@ -109,10 +110,10 @@ DiffResult diff_files(const std::string& a, const std::string& b, const DiffOpti
   }
   switch (ka) {
   case Kind::mesh: return diff_meshes(read_mesh(a), read_mesh(b), options);
-  case Kind::geometry_image:
-  case Kind::geometry_video: break;
+  case Kind::geometry_image: return diff_geometry_images(read_geometry_image(a), read_geometry_image(b), options);
+  case Kind::geometry_video: return diff_geometry_videos(a, b, options);
   }
-  throw Error(a, std::string(kind_name(ka)) + " comparison is not available in this build");
+  throw Error(a, "unsupported kind");
 }
 
 void print_result(const DiffResult& result, std::ostream& out, bool json, bool details) {

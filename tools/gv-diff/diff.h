@@ -3,6 +3,7 @@
 // warning, beyond a --fail threshold a failure, and files that cannot be set side by side (different
 // kinds, sizes or frame counts) are "not comparable". The figures are a flat JSON object (nested objects
 // for the details) that the tool prints as `key: value` lines or, with --json, as it is.
+#include "formats/geometry_image.h"
 #include "libshared/mesh.h"
 
 #include <nlohmann/json.hpp>
@@ -48,6 +49,9 @@ DiffResult diff_files(const std::string& a, const std::string& b, const DiffOpti
 // The comparisons themselves, for tests that build their inputs in memory. `a` is the reference: its
 // bounding-box diagonal is the scale of the percentages and the PSNR peak.
 DiffResult diff_meshes(const Mesh& a, const Mesh& b, const DiffOptions& options);
+DiffResult diff_geometry_images(const GeometryImage& a, const GeometryImage& b, const DiffOptions& options);
+// Videos are streamed frame by frame from their files, so a long clip needs two frames of memory.
+DiffResult diff_geometry_videos(const std::string& a, const std::string& b, const DiffOptions& options);
 
 // `key: value` lines, an infinite PSNR as "inf", the nested details (as a.b: value) only with `details`;
 // or, with `json`, the whole JSON object.

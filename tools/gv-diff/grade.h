@@ -7,15 +7,15 @@ namespace gv {
 class Grader {
 public:
   explicit Grader(Grade& grade) : grade_(grade) {}
-  // A distance or difference: worse when larger.
+  // A distance or difference: worse when larger. Written so that a NaN fails every threshold.
   void at_most(double value, const Limit& limit) {
-    if (limit.fail && value > *limit.fail) raise(Grade::failure);
-    else if (limit.warn && value > *limit.warn) raise(Grade::warning);
+    if (limit.fail && !(value <= *limit.fail)) raise(Grade::failure);
+    else if (limit.warn && !(value <= *limit.warn)) raise(Grade::warning);
   }
   // A PSNR: worse when smaller.
   void at_least(double value, const Limit& limit) {
-    if (limit.fail && value < *limit.fail) raise(Grade::failure);
-    else if (limit.warn && value < *limit.warn) raise(Grade::warning);
+    if (limit.fail && !(value >= *limit.fail)) raise(Grade::failure);
+    else if (limit.warn && !(value >= *limit.warn)) raise(Grade::warning);
   }
 
 private:

@@ -57,7 +57,7 @@ int main(int argc, char** argv) {
   colour.add(app, "-RGB", "maximum difference of the R G B channels (overrides --fail/--warn)");
   app.add_option("--samples", o.diff.samples,
                  "Points sampled on each mesh's faces besides its vertices (default: one per face)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(CLI::Range(0L, 1000000000L));
   app.add_flag("--json", o.json, "Print the figures as JSON");
 
   return cli.run(argc, argv, [&] {
