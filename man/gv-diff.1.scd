@@ -79,7 +79,7 @@ than *--fail*, failure wins.
 
 *--threads* _N_, *--stats* _FILE_, *-h, --help*, *--version*
 	As for every gv tool: *--threads* bounds the workers of the distance queries (the figures do not
-	depend on it); *--stats* writes the timings and the figures as JSON.
+	depend on it); *--stats* writes the figures and the timings (seconds: read, distance, total) as JSON.
 
 # EXIT STATUS
 

@@ -3,6 +3,7 @@
 #include "formats/geometry_image.h"
 #include "formats/mesh.h"
 #include "libshared/error.h"
+#include "libshared/stats.h"
 #include "tools/gv-diff/grade.h"
 
 #include <algorithm>
@@ -105,12 +106,22 @@ DiffResult diff_files(const std::string& a, const std::string& b, const DiffOpti
   check_readable(b);
   if (ka != kb) {
     nlohmann::ordered_json figures;
-    figures["kind"] = {kind_name(ka), kind_name(kb)};
+    figures["kind"] = std::string(kind_name(ka)) + " vs " + kind_name(kb);
     return not_comparable(figures, "different kinds");
   }
   switch (ka) {
-  case Kind::mesh: return diff_meshes(read_mesh(a), read_mesh(b), options);
-  case Kind::geometry_image: return diff_geometry_images(read_geometry_image(a), read_geometry_image(b), options);
+  case Kind::mesh: {
+    Timer read("read");
+    Mesh ma = read_mesh(a), mb = read_mesh(b);
+    read.stop();
+    return diff_meshes(ma, mb, options);
+  }
+  case Kind::geometry_image: {
+    Timer read("read");
+    GeometryImage ia = read_geometry_image(a), ib = read_geometry_image(b);
+    read.stop();
+    return diff_geometry_images(ia, ib, options);
+  }
   case Kind::geometry_video: return diff_geometry_videos(a, b, options);
   }
   throw Error(a, "unsupported kind");

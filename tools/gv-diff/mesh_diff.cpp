@@ -3,6 +3,7 @@
 // measured against the other's surface, both ways. The PSNR is the one of Hoppe's geometry-image papers,
 // 20·log10(diagonal / RMS) with the reference's bounding-box diagonal.
 #include "libshared/point_mesh_distance.h"
+#include "libshared/stats.h"
 #include "tools/gv-diff/grade.h"
 
 #include <Eigen/Geometry>
@@ -129,6 +130,7 @@ DiffResult diff_meshes(const Mesh& a, const Mesh& b, const DiffOptions& given) {
   // positions need no distance queries.
   OneSided ab, ba;
   if (vertex_max > 0) {
+    Timer timer("distance");
     long samples_a = options.samples < 0 ? A.F.rows() : options.samples;
     long samples_b = options.samples < 0 ? B.F.rows() : options.samples;
     ab = one_sided(sample_points(A, samples_a), PointMeshDistance(B.V, B.F));
