@@ -20,9 +20,10 @@ struct LimitArgs {
   double fail = 0, warn = 0;
   CLI::Option *fail_option = nullptr, *warn_option = nullptr;
 
-  void add(CLI::App& app, const std::string& suffix, const std::string& what) {
-    fail_option = app.add_option("--fail" + suffix, fail, "Fail (exit 4) beyond this " + what);
-    warn_option = app.add_option("--warn" + suffix, warn, "Warn (exit 3) beyond this " + what);
+  // `worse` is "beyond" for distances, "below" for PSNRs.
+  void add(CLI::App& app, const std::string& suffix, const std::string& worse, const std::string& what) {
+    fail_option = app.add_option("--fail" + suffix, fail, "Fail (exit 4) " + worse + " this " + what);
+    warn_option = app.add_option("--warn" + suffix, warn, "Warn (exit 3) " + worse + " this " + what);
   }
   gv::Limit limit(bool psnr) const {
     gv::Limit l;
@@ -49,12 +50,12 @@ int main(int argc, char** argv) {
   app.add_option("A", o.a, "The reference file")->required();
   app.add_option("B", o.b, "The file compared with it")->required();
   LimitArgs distance, rms, psnr, position, normal, colour;
-  distance.add(app, "", "distance: Hausdorff (m) for meshes, maximum difference of any channel for images");
-  rms.add(app, "-rms", "RMS surface distance (m); the RMS of P for images");
-  psnr.add(app, "-psnr", "PSNR (dB; fails below it): positions, and the colours of videos");
-  position.add(app, "-P", "maximum difference of the P channels (overrides --fail/--warn)");
-  normal.add(app, "-N", "maximum difference of the N channels (overrides --fail/--warn)");
-  colour.add(app, "-RGB", "maximum difference of the R G B channels (overrides --fail/--warn)");
+  distance.add(app, "", "beyond", "distance: Hausdorff (m) for meshes, largest difference of any channel for images");
+  rms.add(app, "-rms", "beyond", "RMS surface distance (m); the RMS of P for images");
+  psnr.add(app, "-psnr", "below", "PSNR (dB) of the positions, and of the colours of videos");
+  position.add(app, "-P", "beyond", "largest difference of the P channels (instead of --fail/--warn)");
+  normal.add(app, "-N", "beyond", "largest difference of the N channels (instead of --fail/--warn)");
+  colour.add(app, "-RGB", "beyond", "largest difference of the R G B channels (instead of --fail/--warn)");
   app.add_option("--samples", o.diff.samples,
                  "Points sampled on each mesh's faces besides its vertices (default: one per face)")
       ->check(CLI::Range(0L, 1000000000L));
