@@ -56,10 +56,10 @@ border is, rather than written as an empty or full mask.
 
 *--dark* _LEVEL_
 	Brightness from 0 to 1 below which a pixel belongs to a dark wall when the border shows one
-	(default 0.16).
+	(default 0.09).
 
 *--open* _PIXELS_, *--close* _PIXELS_
-	Radii of the morphological opening and closing (defaults 1 and 2).
+	Radii of the morphological opening and closing (defaults 1 and 0: a closing would also fill the gaps under the arms).
 
 *--holes* _FRACTION_
 	Holes in the person smaller than this fraction of the image are filled (default 0.002).

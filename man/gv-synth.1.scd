@@ -67,7 +67,7 @@ when it is empty or holds the same capture (the same *truth/synth.json*), or wit
 	Sample spacing of the marching tetrahedra that cut the actor's skin (default 0.015).
 
 *--supersampling* _N_
-	Samples per pixel along each axis (default 2, so 4 samples a pixel). A mask pixel is 255 when at
+	Samples per pixel along each axis (default 3, so 9 samples a pixel: an odd count, so no pixel is exactly half covered). A mask pixel is 255 when at
 	least half of its samples hit the actor.
 
 *--force*

@@ -23,8 +23,8 @@ struct KeyOptions {
   double border = 0.03;        // width of the border band, as a fraction of the smaller image side
   double threshold = 6;        // chroma distance (in the screen's standard deviations) beyond which a pixel is person
   double shadow = 0.3;         // darkest fraction of the screen's brightness still taken for screen
-  double dark = 0.16;          // brightness (0..1) below which a pixel is dark
-  int open = 1, close = 2;     // radii in pixels of the clean-up
+  double dark = 0.09;          // brightness (0..1) below which a pixel is dark
+  int open = 1, close = 0;     // radii in pixels of the clean-up
   double holes = 0.002;        // holes smaller than this fraction of the image are filled
   bool refine = true;          // the coverage estimate along the outline
 };

@@ -292,12 +292,15 @@ Motion make_motion(const Actor& actor, const std::string& name, std::uint64_t se
     p.hem = hem[std::size_t(i)];
     m.poses.push_back(p);
   }
-  // A heel strike: the heel is on the floor now and was not a frame ago.
-  const double contact = 0.01 * actor.height / 1.75;
-  for (int side = 0; side < 2; ++side)
+  // A heel strike: the heel is down now (within a centimetre of the lowest it gets in the motion) and
+  // was not a frame ago.
+  for (int side = 0; side < 2; ++side) {
+    std::vector<double> z;
+    for (int i = -1; i < frames; ++i) z.push_back(heel(actor, i < 0 ? pose_at(-1) : m.poses[std::size_t(i)], side).z());
+    double contact = *std::min_element(z.begin(), z.end()) + 0.01 * actor.height / 1.75;
     for (int i = 0; i < frames; ++i)
-      if (heel(actor, m.poses[std::size_t(i)], side).z() < contact && heel(actor, pose_at(i - 1), side).z() >= contact)
-        m.heel_strikes[std::size_t(side)].push_back(i);
+      if (z[std::size_t(i) + 1] < contact && z[std::size_t(i)] >= contact) m.heel_strikes[std::size_t(side)].push_back(i);
+  }
   return m;
 }
 

@@ -29,6 +29,6 @@ struct View {
 // `posed` is pose_mesh's output (normals up to date, "material" present). Vertices are projected through
 // camera.project, so a distorting lens bends the actor's outline as it bends the backdrop.
 View render_view(const Camera& camera, const Backdrop& backdrop, const Actor& actor, const Mesh& posed,
-                 const std::vector<Shadow>& shadows, std::uint64_t noise_seed, int supersampling = 2);
+                 const std::vector<Shadow>& shadows, std::uint64_t noise_seed, int supersampling = 3);
 
 } // namespace gv::synth

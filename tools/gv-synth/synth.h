@@ -23,7 +23,7 @@ struct SynthOptions {
   std::uint64_t seed = 1;
   double distortion = 0;            // k1 of every camera
   double grid_step = 0.015;         // metres between the skin's marching-tetrahedra samples
-  int supersampling = 2;            // samples per pixel along each axis
+  int supersampling = 3;            // samples per pixel along each axis
   bool force = false;               // replace DIR even if it holds another capture
 };
 

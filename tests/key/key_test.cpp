@@ -1,0 +1,111 @@
+// gv-key's accuracy, measured: mean IoU against the true masks of a 10-camera synthetic capture and
+// against the silhouettes shipped with the Tsinghua dome set. The figures are printed. The synthetic
+// floor sits a little below its target (0.99); the Tsinghua one sits below what gv-key reaches today
+// (0.87), which is short of the 0.95 target: black hair against the black wall is lost.
+#include "libshared/error.h"
+#include "tools/gv-key/key.h"
+#include "tools/gv-synth/actor.h"
+#include "tools/gv-synth/motion.h"
+#include "tools/gv-synth/render.h"
+#include "tools/gv-synth/studio.h"
+
+#include <gtest/gtest.h>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include <cstdio>
+#include <filesystem>
+
+namespace {
+
+double iou(const cv::Mat& a, const cv::Mat& b) {
+  cv::Mat A = a >= 128, B = b >= 128;
+  double inter = cv::countNonZero(A & B), uni = cv::countNonZero(A | B);
+  return uni > 0 ? inter / uni : 1;
+}
+
+cv::Mat blue_image(int w, int h) { return cv::Mat(h, w, CV_8UC3, cv::Scalar(160, 50, 25)); }
+
+} // namespace
+
+TEST(Key, SyntheticCaptureIoU) {
+  using namespace gv::synth;
+  Actor actor = make_actor(1);
+  gv::Rig rig = studio_rig(10, 720, 576);
+  double sum = 0, worst = 1;
+  int n = 0;
+  for (const char* name : {"walk"}) {
+    Motion m = make_motion(actor, name, 1, 12);
+    gv::Mesh posed = pose_mesh(actor, m.poses.back());
+    for (std::size_t c = 0; c < rig.cameras.size(); ++c) {
+      View v = render_view(rig.cameras[c], make_backdrop(rig.cameras[c]), actor, posed, {}, 7 + c);
+      double x = iou(gv::key::key(v.image, {}), v.mask);
+      sum += x;
+      worst = std::min(worst, x);
+      ++n;
+    }
+  }
+  std::printf("gv-key mean IoU on a 10-camera 720x576 synthetic capture (walk, frame 11): %.4f (worst %.4f)\n",
+              sum / n, worst);
+  EXPECT_GE(sum / n, 0.985);
+}
+
+TEST(Key, TsinghuaDomeIoU) {
+  std::filesystem::path dir = std::filesystem::path(GV_SOURCE_DIR) / "../shared/data/tsinghua_dome_wd2";
+  if (!std::filesystem::exists(dir / "images")) GTEST_SKIP() << "needs " << dir.string();
+  double sum = 0, worst = 1;
+  int n = 0;
+  for (int c = 0; c < 20; ++c) {
+    std::string stem = "WD2_" + std::to_string(c) + "_00020";
+    cv::Mat image = cv::imread((dir / "images" / (stem + ".png")).string(), cv::IMREAD_COLOR);
+    cv::Mat truth = cv::imread((dir / "silhouettes" / (stem + "_segmented.png")).string(), cv::IMREAD_GRAYSCALE);
+    ASSERT_FALSE(image.empty());
+    ASSERT_FALSE(truth.empty());
+    double x = iou(gv::key::key(image, {}), truth);
+    sum += x;
+    worst = std::min(worst, x);
+    ++n;
+  }
+  std::printf("gv-key mean IoU on tsinghua_dome_wd2 (20 views): %.4f (worst %.4f)\n", sum / n, worst);
+  EXPECT_GE(sum / n, 0.85);
+}
+
+TEST(Key, RefusesAnImageThatIsNotABackdrop) {
+  cv::Mat grey(72, 96, CV_8UC3, cv::Scalar(128, 128, 128));
+  cv::rectangle(grey, cv::Rect(30, 20, 20, 30), cv::Scalar(20, 30, 200), cv::FILLED);
+  try {
+    gv::key::key(grey, {}, cv::Mat(), "grey.png");
+    FAIL() << "a grey image was keyed";
+  } catch (const gv::Error& e) {
+    EXPECT_EQ(e.file(), "grey.png");
+    EXPECT_NE(e.reason().find("not a blue or green backdrop"), std::string::npos) << e.reason();
+  }
+}
+
+TEST(Key, RefusesAnEmptyScreen) { EXPECT_THROW(gv::key::key(blue_image(96, 72), {}), gv::Error); }
+
+TEST(Key, FindsAPersonShapedBlob) {
+  cv::Mat image = blue_image(96, 72);
+  cv::ellipse(image, cv::Point(48, 36), cv::Size(10, 25), 0, 0, 360, cv::Scalar(40, 80, 200), cv::FILLED);
+  cv::Mat truth(72, 96, CV_8UC1, cv::Scalar(0));
+  cv::ellipse(truth, cv::Point(48, 36), cv::Size(10, 25), 0, 0, 360, cv::Scalar(255), cv::FILLED);
+  EXPECT_GT(iou(gv::key::key(image, {}), truth), 0.97);
+}
+
+TEST(Key, ShadowsStayBackdrop) {
+  cv::Mat image = blue_image(96, 72);
+  cv::rectangle(image, cv::Rect(10, 50, 70, 15), cv::Scalar(80, 25, 12), cv::FILLED); // half as bright
+  cv::rectangle(image, cv::Rect(44, 10, 8, 40), cv::Scalar(30, 120, 220), cv::FILLED);
+  cv::Mat mask = gv::key::key(image, {});
+  EXPECT_EQ(cv::countNonZero(mask(cv::Rect(10, 55, 30, 10))), 0);
+  EXPECT_GT(cv::countNonZero(mask(cv::Rect(44, 10, 8, 40))), 300);
+}
+
+TEST(Key, CleanPlate) {
+  cv::Mat plate = blue_image(96, 72);
+  cv::rectangle(plate, cv::Rect(0, 0, 96, 20), cv::Scalar(20, 200, 30), cv::FILLED); // a green band
+  cv::Mat image = plate.clone();
+  cv::rectangle(image, cv::Rect(40, 10, 12, 40), cv::Scalar(30, 120, 220), cv::FILLED);
+  cv::Mat mask = gv::key::key(image, {}, plate);
+  EXPECT_EQ(cv::countNonZero(mask), 12 * 40);
+}
