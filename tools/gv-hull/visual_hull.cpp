@@ -192,6 +192,30 @@ VoxelGrid carve(const Carver& carver, const Eigen::AlignedBox3d& box, double vox
 
 } // namespace
 
+namespace {
+
+// The bounds of the cells of a 64³ division of `region` that some point of may be kept, one cell larger.
+// Cells are kept unless the views surely reject them: conservative, so thin limbs stay in.
+Eigen::AlignedBox3d kept_bounds(const Carver& carver, const Eigen::AlignedBox3d& region) {
+  const int n = 64;
+  const Eigen::Vector3d h = region.sizes() / n;
+  auto cell_min = [&](std::size_t i) {
+    return Eigen::Vector3d(region.min() + h.cwiseProduct(Eigen::Vector3d(static_cast<double>(i % n),
+                                                                         static_cast<double>((i / n) % n),
+                                                                         static_cast<double>(i / (n * n)))));
+  };
+  std::vector<unsigned char> kept(static_cast<std::size_t>(n) * n * n, 0);
+  parallel_for(kept.size(), [&](std::size_t i) {
+    kept[i] = carver.classify(Eigen::AlignedBox3d(cell_min(i), cell_min(i) + h)) != 0;
+  });
+  Eigen::AlignedBox3d box;
+  for (std::size_t i = 0; i < kept.size(); ++i)
+    if (kept[i]) box.extend(cell_min(i) - h), box.extend(cell_min(i) + 2 * h);
+  return box;
+}
+
+} // namespace
+
 Eigen::AlignedBox3d silhouette_box(const Rig& rig, const std::vector<cv::Mat>& masks, int min_views,
                                    bool outside_rejects) {
   Carver carver = make_carver(rig, masks, min_views, outside_rejects);
@@ -201,26 +225,9 @@ Eigen::AlignedBox3d silhouette_box(const Rig& rig, const std::vector<cv::Mat>& m
   if (!(side > 0)) throw Error("", "the cameras are all at one point");
   Eigen::AlignedBox3d cube(centres.center() - Eigen::Vector3d::Constant(side / 2),
                            centres.center() + Eigen::Vector3d::Constant(side / 2));
-  // Coarse cells are kept unless some views surely reject them: conservative, so thin limbs stay in.
-  const int n = 64;
-  const double h = side / n;
-  std::vector<unsigned char> kept(static_cast<std::size_t>(n) * n * n, 0);
-  parallel_for(kept.size(), [&](std::size_t i) {
-    Eigen::Vector3d lo = cube.min() + h * Eigen::Vector3d(static_cast<double>(i % n),
-                                                          static_cast<double>((i / n) % n),
-                                                          static_cast<double>(i / (n * n)));
-    kept[i] = carver.classify(Eigen::AlignedBox3d(lo, lo + Eigen::Vector3d::Constant(h))) != 0;
-  });
-  Eigen::AlignedBox3d box;
-  for (std::size_t i = 0; i < kept.size(); ++i)
-    if (kept[i]) {
-      Eigen::Vector3d lo = cube.min() + h * Eigen::Vector3d(static_cast<double>(i % n),
-                                                            static_cast<double>((i / n) % n),
-                                                            static_cast<double>(i / (n * n)));
-      box.extend(lo - Eigen::Vector3d::Constant(h));
-      box.extend(lo + Eigen::Vector3d::Constant(2 * h));
-    }
-  return box;
+  // Twice: the second pass divides the first one's box, so the result is tight to a few cells of it.
+  Eigen::AlignedBox3d box = kept_bounds(carver, cube);
+  return box.isEmpty() ? box : kept_bounds(carver, box);
 }
 
 VoxelGrid visual_hull(const Rig& rig, const std::vector<cv::Mat>& masks, const HullOptions& options) {

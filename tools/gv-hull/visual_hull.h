@@ -31,7 +31,7 @@ struct HullOptions {
 VoxelGrid visual_hull(const Rig& rig, const std::vector<cv::Mat>& masks, const HullOptions& options);
 
 // The box that the silhouette cones' intersection fits in: a coarse conservative carve of a cube around
-// the cameras (twice their spread), then the bounds of what is left, one coarse cell larger.
+// the cameras (twice their spread), then of the bounds of what is left, one coarse cell larger.
 // Empty when nothing is left.
 Eigen::AlignedBox3d silhouette_box(const Rig& rig, const std::vector<cv::Mat>& masks, int min_views,
                                    bool outside_rejects);

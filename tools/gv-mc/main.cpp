@@ -1,0 +1,65 @@
+// gv-mc: the surface of a volume as a closed, smoothed mesh (the paper's §3.1).
+#include "formats/mesh.h"
+#include "formats/voxel_volume.h"
+#include "libshared/cli.h"
+#include "libshared/error.h"
+#include "libshared/mesh_topology.h"
+#include "libshared/stats.h"
+#include "tools/gv-mc/surface.h"
+
+namespace {
+
+struct Options {
+  std::string volume, output;
+  float iso = 0.5f;
+  gv::SurfaceOptions surface;
+};
+
+int run(const Options& o) {
+  gv::VoxelGrid grid;
+  {
+    gv::Timer timer("read");
+    grid = gv::grid_from_volume(gv::read_volume(o.volume));
+  }
+  gv::Mesh mesh;
+  gv::SurfaceReport report;
+  {
+    gv::Timer timer("mesh");
+    gv::TriangleSoup soup = gv::marching_cubes(grid, o.iso);
+    try {
+      mesh = gv::make_surface(soup, o.surface, &report);
+    } catch (const gv::Error& e) {
+      throw gv::Error(o.volume, e.reason());
+    }
+  }
+  if (report.components > 1)
+    gv::note(std::to_string(report.components - 1) + " smaller components left out (" +
+             std::to_string(report.dropped_faces) + " faces)");
+  gv::MeshTopology topology = gv::mesh_topology(mesh);
+  if (topology.genus != 0) gv::warn(o.volume + ": the surface has genus " + std::to_string(topology.genus));
+  auto& s = gv::stats();
+  s["vertices"] = topology.vertices;
+  s["faces"] = topology.faces;
+  s["genus"] = topology.genus;
+  s["components_dropped"] = report.components - 1;
+  gv::Timer timer("write");
+  gv::write_mesh(mesh, o.output, false);
+  return 0;
+}
+
+} // namespace
+
+int main(int argc, char** argv) {
+  gv::Cli cli("gv-mc", "The surface of an occupancy volume by marching cubes, smoothed, as a closed PLY mesh.");
+  Options o;
+  auto& app = cli.app();
+  app.add_option("VOLUME", o.volume, "Input volume (.vdb with an occupancy grid)")->required();
+  app.add_option("-o,--output", o.output, "Output mesh (.ply)")->required();
+  app.add_option("--iso", o.iso, "Iso value of the occupancy")->capture_default_str()->check(CLI::Range(0.0, 1.0));
+  app.add_option("--smooth", o.surface.smoothing, "Taubin smoothing iterations")->capture_default_str()
+      ->check(CLI::NonNegativeNumber);
+  app.add_option("--lambda", o.surface.lambda, "Taubin shrink factor")->capture_default_str()->check(CLI::Range(0.0, 1.0));
+  app.add_option("--mu", o.surface.mu, "Taubin inflate factor (negative, |mu| > lambda)")->capture_default_str()
+      ->check(CLI::Range(-1.0, 0.0));
+  return cli.run(argc, argv, [&] { return run(o); });
+}

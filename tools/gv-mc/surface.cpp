@@ -1,0 +1,89 @@
+#include "tools/gv-mc/surface.h"
+
+#include "libshared/error.h"
+#include "libshared/parallel_for.h"
+
+#include <algorithm>
+#include <numeric>
+
+namespace gv {
+namespace {
+
+// Union-find over vertices joined by triangles.
+struct Components {
+  std::vector<int> parent;
+  explicit Components(std::size_t n) : parent(n) { std::iota(parent.begin(), parent.end(), 0); }
+  int find(int v) {
+    while (parent[v] != v) v = parent[v] = parent[parent[v]];
+    return v;
+  }
+  void join(int a, int b) { parent[find(a)] = find(b); }
+};
+
+// One Laplacian step with factor f on every vertex at once (Jacobi), so that the result does not depend
+// on the order or the thread count.
+void laplacian_step(std::vector<Eigen::Vector3d>& p, const std::vector<std::vector<int>>& ring, double f) {
+  std::vector<Eigen::Vector3d> next(p.size());
+  parallel_for(p.size(), [&](std::size_t v) {
+    Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+    for (int u : ring[v]) mean += p[u];
+    next[v] = ring[v].empty() ? p[v] : Eigen::Vector3d(p[v] + f * (mean / ring[v].size() - p[v]));
+  });
+  p.swap(next);
+}
+
+} // namespace
+
+Mesh make_surface(const TriangleSoup& soup, const SurfaceOptions& options, SurfaceReport* report) {
+  if (soup.triangles.empty()) throw Error("", "the volume has no surface at this iso value");
+  Components components(soup.vertices.size());
+  for (const auto& t : soup.triangles) components.join(t[0], t[1]), components.join(t[1], t[2]);
+  std::vector<long> faces_of(soup.vertices.size(), 0);
+  for (const auto& t : soup.triangles) ++faces_of[components.find(t[0])];
+  // The largest component; the lowest root among equals, so the choice is deterministic.
+  int keep = static_cast<int>(std::max_element(faces_of.begin(), faces_of.end()) - faces_of.begin());
+
+  std::vector<int> new_index(soup.vertices.size(), -1);
+  std::vector<Eigen::Vector3d> points;
+  std::vector<std::array<int, 3>> faces;
+  for (const auto& t : soup.triangles) {
+    if (components.find(t[0]) != keep) continue;
+    std::array<int, 3> f;
+    for (int k = 0; k < 3; ++k) {
+      int& n = new_index[t[k]];
+      if (n < 0) n = static_cast<int>(points.size()), points.push_back(soup.vertices[t[k]]);
+      f[k] = n;
+    }
+    faces.push_back(f);
+  }
+  if (report) {
+    report->components = std::count_if(faces_of.begin(), faces_of.end(), [](long n) { return n > 0; });
+    report->dropped_faces = static_cast<long>(soup.triangles.size() - faces.size());
+  }
+
+  std::vector<std::vector<int>> ring(points.size());
+  for (const auto& f : faces)
+    for (int k = 0; k < 3; ++k) ring[f[k]].push_back(f[(k + 1) % 3]), ring[f[(k + 1) % 3]].push_back(f[k]);
+  for (auto& r : ring) {
+    std::sort(r.begin(), r.end());
+    r.erase(std::unique(r.begin(), r.end()), r.end());
+  }
+  for (int i = 0; i < options.smoothing; ++i) {
+    laplacian_step(points, ring, options.lambda);
+    laplacian_step(points, ring, options.mu);
+  }
+
+  Mesh mesh;
+  std::vector<Mesh::VertexHandle> handles;
+  handles.reserve(points.size());
+  for (const auto& p : points) handles.push_back(mesh.add_vertex(Mesh::Point(p.x(), p.y(), p.z())));
+  for (const auto& f : faces) {
+    if (!mesh.add_face(handles[f[0]], handles[f[1]], handles[f[2]]).is_valid())
+      throw Error("", "marching cubes made a non-manifold face");
+  }
+  mesh.update_face_normals();
+  mesh.update_vertex_normals();
+  return mesh;
+}
+
+} // namespace gv
