@@ -6,8 +6,7 @@ gv-diff - compare two meshes, geometry images or geometry videos and grade the d
 
 # SYNOPSIS
 
-*gv-diff* [*--fail* _X_] [*--warn* _X_] [*--fail-rms* _X_] [*--fail-psnr* _DB_] [*--fail-P* _X_]
-[*--fail-N* _X_] [*--fail-RGB* _X_] [*--json*] [_options_] _A_ _B_
+*gv-diff* [*--fail* _X_] [*--warn* _X_] [*--fail-rms* _X_] [*--fail-psnr* _DB_] [*--fail-P* _X_] [*--fail-N* _X_] [*--fail-RGB* _X_] [*--json*] [_options_] _A_ _B_
 
 # DESCRIPTION
 
