@@ -31,6 +31,57 @@ void initialize() {
   std::call_once(once, [] { openvdb::initialize(); });
 }
 
+// Walks the file's table of contents as OpenVDB 10 writes it (file version 222 and later): after the
+// header, the file metadata (count, then name, type and sized value each), the grid count, and per grid a
+// descriptor (name, type, parent: length-prefixed strings; then the grid, block and end offsets), whose
+// end offset is where the next descriptor starts. OpenVDB itself trusts these numbers and, on a
+// truncated file, can loop for minutes over a garbage count; here every one is checked against the size.
+void check_layout(const std::string& path, std::ifstream& in, std::uintmax_t size) {
+  auto truncated = [&] { return Error(path, "truncated: the file ends inside its OpenVDB table of contents"); };
+  std::uint64_t pos = 8;
+  auto read = [&](void* value, std::uint64_t bytes) {
+    if (pos + bytes > size) throw truncated();
+    in.seekg(static_cast<std::streamoff>(pos));
+    in.read(static_cast<char*>(value), static_cast<std::streamsize>(bytes));
+    if (!in) throw truncated();
+    pos += bytes;
+  };
+  auto skip_sized = [&] {
+    std::uint32_t length = 0;
+    read(&length, 4);
+    if (pos + length > size) throw truncated();
+    pos += length;
+  };
+  std::uint32_t version = 0;
+  read(&version, 4);
+  if (version < 222) return; // older layouts: left to OpenVDB
+  pos = kUuidOffset - 1;
+  char has_offsets = 0;
+  read(&has_offsets, 1);
+  pos += kUuidLength;
+  std::int32_t entries = 0;
+  read(&entries, 4);
+  if (entries < 0 || static_cast<std::uint64_t>(entries) > size) throw truncated();
+  for (std::int32_t i = 0; i < entries; ++i) {
+    skip_sized(); // name
+    skip_sized(); // type
+    skip_sized(); // value
+  }
+  if (!has_offsets) return;
+  std::int32_t grids = 0;
+  read(&grids, 4);
+  if (grids < 0 || static_cast<std::uint64_t>(grids) > size) throw truncated();
+  for (std::int32_t i = 0; i < grids; ++i) {
+    skip_sized(); // name
+    skip_sized(); // type
+    skip_sized(); // parent
+    std::int64_t offsets[3] = {};
+    read(offsets, sizeof offsets);
+    if (offsets[2] < static_cast<std::int64_t>(pos) || static_cast<std::uint64_t>(offsets[2]) > size) throw truncated();
+    pos = static_cast<std::uint64_t>(offsets[2]);
+  }
+}
+
 // Checks what OpenVDB would otherwise report with a long message or not at all.
 void check_file(const std::string& path) {
   std::error_code ec;
@@ -49,6 +100,7 @@ void check_file(const std::string& path) {
     throw Error(path, "not an OpenVDB file" + kind);
   }
   if (size < kUuidOffset + kUuidLength) throw Error(path, "truncated: the OpenVDB header is incomplete");
+  check_layout(path, in, size);
 }
 
 // Runs an OpenVDB read, turning its exceptions into one line about the file.
