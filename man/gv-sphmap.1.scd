@@ -13,10 +13,21 @@ gv-sphmap - map a closed genus-0 mesh one-to-one onto the unit sphere
 *gv-sphmap* computes a bijective spherical parameterization of a closed, manifold, genus-0 triangle mesh
 after Praun & Hoppe (2003), as Starck, Miller & Hilton use it (§3.2): the mesh is simplified to a
 tetrahedron by quadric edge collapses (a progressive mesh), the tetrahedron is put on the unit sphere, and
-the collapses are undone one vertex split at a time, each new vertex placed inside the spherical kernel of
-its 1-ring so that no spherical triangle ever flips. Every time the mesh has grown by *--growth*, and once
-more at full resolution, the vertex positions are optimised towards a uniform sampling density on the
-sphere (the paper's Eqs. 1-3 with D0 = 1), each move kept inside the vertex's kernel.
+the collapses are undone one vertex split at a time. Each new vertex goes to the centroid of the spherical
+kernel of its 1-ring (found in the gnomonic projection about the ring's centre), so that no spherical
+triangle ever flips.
+
+Every time the mesh has grown by *--growth*, and once more at full resolution, the vertices are moved to
+lower the L2 stretch of the current mesh (Sander et al. 2001, as Praun & Hoppe optimise it), each move kept
+inside the vertex's kernel. This gives every part of the surface room on the sphere in proportion to its
+area before its finer vertices arrive, which is what lets narrow limbs survive; on meshes with evenly spaced
+vertices, such as marching-cubes output, it is also what makes the sampling density of the paper's Eq. 1
+uniform. Sweeps of the paper's density energy itself (Eqs. 2-3 with D0 = 1) may follow
+(*--density-sweeps*); they are off by default because, after the stretch optimisation, they made the
+density less uniform on every test mesh, not more.
+
+Orientation tests subtract a corner first, so that their rounding error scales with the triangle and even
+spherical triangles of 1e-17 sr are judged right.
 
 The output is the input mesh as binary PLY with the embedding attached as the per-vertex "sphere"
 property (sx sy sz), which *gv-remesh* reads. With *--sphere-only* it is an ordinary PLY whose vertices
@@ -43,17 +54,20 @@ The result does not depend on *--threads*: vertices are moved colour by colour o
 	With *--repair*, close holes of at most _N_ edges (default 64).
 
 *--growth* _F_
-	Optimise the density whenever the number of vertices has grown by the factor _F_ (default 1.5).
+	Optimise the stretch whenever the number of vertices has grown by the factor _F_ (default 1.5).
 
 *--level-sweeps* _N_
-	Density sweeps at each of those levels (default 5).
+	Stretch sweeps at each of those levels (default 5).
 
 *--final-sweeps* _N_
-	Density sweeps at full resolution (default 100).
+	Stretch sweeps at full resolution (default 20).
+
+*--density-sweeps* _N_
+	Sweeps of the density energy (Eq. 2, D0 = 1) after the stretch optimisation (default 0).
 
 *--epsilon* _E_
-	A sweep in which no vertex moves further than _E_ on the unit sphere ends the optimisation
-	(default 1e-4, the paper's value).
+	A sweep in which no vertex moves further than _E_ ends the optimisation: _E_ times the distance to
+	its nearest neighbour for the stretch, _E_ on the unit sphere for the density (default 1e-4).
 
 *-q, --quiet*, *-v, --verbose*, *--threads* _N_, *--stats* _FILE_, *-h, --help*, *--version*
 	The options every gv tool shares. *--stats* writes the timings and the map's quality: flipped

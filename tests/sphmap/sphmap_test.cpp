@@ -90,6 +90,18 @@ TEST(Kernel, SplitLandsInsideTheRing) {
   EXPECT_NEAR(p.norm(), 1.0, 1e-12);
 }
 
+TEST(Orientation, TinyTrianglesAreJudgedRight) {
+  // A spherical triangle of about 1e-20 sr, far below the rounding error of the plain triple product.
+  Vec3 a = Vec3(0.3, 0.4, 1).normalized();
+  Vec3 b = (a + Vec3(1e-10, 0, 0)).normalized(), c = (a + Vec3(0, 1e-10, 0)).normalized();
+  bool ccw = dot(a, cross(b - a, c - a)) > 0;
+  EXPECT_EQ(orientation(a, b, c) > 0, ccw);
+  EXPECT_EQ(orientation(b, c, a) > 0, ccw);
+  EXPECT_EQ(orientation(a, c, b) > 0, !ccw);
+  EXPECT_EQ(positive(a, b, c), ccw);
+  EXPECT_EQ(positive(c, a, b), ccw);
+}
+
 TEST(Topology, ProblemsAreNamedWithNumbers) {
   MeshTopology t;
   t.components = 1;

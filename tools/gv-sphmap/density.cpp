@@ -1,61 +1,12 @@
 #include "tools/gv-sphmap/density.h"
 
 #include "libshared/parallel_for.h"
+#include "tools/gv-sphmap/vertex_rings.h"
 
-#include <algorithm>
 #include <atomic>
 #include <cmath>
 
 namespace gv::sphmap {
-namespace {
-
-// The faces around each vertex, compressed: faces of vertex v are incident[offset[v], offset[v + 1]).
-struct Incidence {
-  std::vector<int> offset, incident;
-};
-
-Incidence incidence(const std::vector<Triangle>& faces, std::size_t n_vertices) {
-  Incidence inc;
-  inc.offset.assign(n_vertices + 1, 0);
-  for (auto& t : faces)
-    for (int v : t) ++inc.offset[v + 1];
-  for (std::size_t v = 0; v < n_vertices; ++v) inc.offset[v + 1] += inc.offset[v];
-  inc.incident.resize(inc.offset.back());
-  std::vector<int> fill(inc.offset.begin(), inc.offset.end() - 1);
-  for (std::size_t f = 0; f < faces.size(); ++f)
-    for (int v : faces[f]) inc.incident[fill[v]++] = static_cast<int>(f);
-  return inc;
-}
-
-// The two other corners of face t, in its turning order after v.
-std::pair<int, int> opposite(const Triangle& t, int v) {
-  if (t[0] == v) return {t[1], t[2]};
-  if (t[1] == v) return {t[2], t[0]};
-  return {t[0], t[1]};
-}
-
-// Greedy colouring in vertex order: vertices of one colour share no face.
-std::vector<std::vector<int>> colour_classes(const std::vector<Triangle>& faces, const Incidence& inc) {
-  std::size_t n = inc.offset.size() - 1;
-  std::vector<int> colour(n, -1);
-  std::vector<std::vector<int>> classes;
-  std::vector<int> taken;
-  for (std::size_t v = 0; v < n; ++v) {
-    if (inc.offset[v] == inc.offset[v + 1]) continue;
-    taken.clear();
-    for (int k = inc.offset[v]; k < inc.offset[v + 1]; ++k)
-      for (int u : faces[inc.incident[k]])
-        if (colour[u] >= 0) taken.push_back(colour[u]);
-    int c = 0;
-    while (std::find(taken.begin(), taken.end(), c) != taken.end()) ++c;
-    colour[v] = c;
-    if (c >= static_cast<int>(classes.size())) classes.resize(c + 1);
-    classes[c].push_back(static_cast<int>(v));
-  }
-  return classes;
-}
-
-} // namespace
 
 std::vector<double> sampling_density(const std::vector<Triangle>& faces, const std::vector<Vec3>& sphere) {
   std::vector<double> area(sphere.size(), 0.0), valence(sphere.size(), 0.0), density(sphere.size(), 0.0);
@@ -74,8 +25,7 @@ std::vector<double> sampling_density(const std::vector<Triangle>& faces, const s
 int optimise_density(const std::vector<Triangle>& faces, std::vector<Vec3>& sphere,
                      const DensityOptions& options) {
   const std::size_t n = sphere.size();
-  Incidence inc = incidence(faces, n);
-  auto classes = colour_classes(faces, inc);
+  VertexRings inc = vertex_rings(faces, n);
   std::vector<double> face_area(faces.size()), weight(n, 0.0);
   int sweep = 0;
   while (sweep < options.sweeps) {
@@ -92,7 +42,7 @@ int optimise_density(const std::vector<Triangle>& faces, std::vector<Vec3>& sphe
       weight[v] = valence > 0 ? a / valence : 0.0;
     });
     std::atomic<long> moved_far{0};
-    for (auto& cls : classes) {
+    for (auto& cls : inc.colours) {
       parallel_for(cls.size(), [&](std::size_t i) {
         int v = cls[i];
         Vec3 mean(0, 0, 0);
@@ -110,7 +60,7 @@ int optimise_density(const std::vector<Triangle>& faces, std::vector<Vec3>& sphe
           bool inside = true;
           for (int k = inc.offset[v]; k < inc.offset[v + 1] && inside; ++k) {
             auto [a, b] = opposite(faces[inc.incident[k]], v);
-            inside = orientation(p, sphere[a], sphere[b]) > kMinOrientation;
+            inside = positive(p, sphere[a], sphere[b]);
           }
           if (inside) {
             if ((p - s).norm() > options.epsilon) moved_far.fetch_add(1, std::memory_order_relaxed);

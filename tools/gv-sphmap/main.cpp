@@ -81,11 +81,13 @@ int main(int argc, char** argv) {
   app.add_flag("--repair", o.repair, "Keep the largest component and close small holes first, saying what changed");
   app.add_option("--max-hole", o.max_hole, "With --repair, close holes of at most this many edges")
       ->capture_default_str()->check(CLI::Range(3, 1000000));
-  app.add_option("--growth", o.map.growth, "Optimise the density whenever the mesh has grown by this factor")
+  app.add_option("--growth", o.map.growth, "Optimise the stretch whenever the mesh has grown by this factor")
       ->capture_default_str()->check(CLI::Range(1.01, 100.0));
-  app.add_option("--level-sweeps", o.map.level_sweeps, "Density sweeps at each of those levels")
+  app.add_option("--level-sweeps", o.map.level_sweeps, "Stretch sweeps at each of those levels")
       ->capture_default_str()->check(CLI::Range(0, 100000));
-  app.add_option("--final-sweeps", o.map.final_sweeps, "Density sweeps at full resolution")
+  app.add_option("--final-sweeps", o.map.final_sweeps, "Stretch sweeps at full resolution")
+      ->capture_default_str()->check(CLI::Range(0, 100000));
+  app.add_option("--density-sweeps", o.map.density_sweeps, "Then sweeps of the density energy (Eq. 2, D0 = 1)")
       ->capture_default_str()->check(CLI::Range(0, 100000));
   app.add_option("--epsilon", o.map.epsilon, "Stop the sweeps once no vertex moves further than this")
       ->capture_default_str()->check(CLI::Range(0.0, 1.0));

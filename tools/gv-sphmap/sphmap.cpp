@@ -5,6 +5,7 @@
 #include "tools/gv-sphmap/density.h"
 #include "tools/gv-sphmap/kernel.h"
 #include "tools/gv-sphmap/progressive_mesh.h"
+#include "tools/gv-sphmap/stretch.h"
 
 #include <algorithm>
 #include <cmath>
@@ -95,6 +96,21 @@ void check_faces(const Mesh& mesh, const std::vector<Triangle>& faces) {
   }
 }
 
+// The surface area each vertex of the base tetrahedron stands for: a third of each fine face around it,
+// plus that of every vertex collapsed into it. Refinement gives a split vertex its share back.
+std::vector<double> represented_area(const Mesh& mesh, const ProgressiveMesh& pm) {
+  std::vector<double> area(mesh.n_vertices(), 0.0);
+  for (auto f : mesh.faces()) {
+    auto h = mesh.halfedge_handle(f);
+    Vec3 p0 = mesh.point(mesh.from_vertex_handle(h)), p1 = mesh.point(mesh.to_vertex_handle(h));
+    Vec3 p2 = mesh.point(mesh.to_vertex_handle(mesh.next_halfedge_handle(h)));
+    double third = cross(p1 - p0, p2 - p0).norm() / 6;
+    for (auto v : mesh.fv_range(f)) area[v.idx()] += third;
+  }
+  for (auto& s : pm.splits) area[s.v1] += area[s.v0];
+  return area;
+}
+
 } // namespace
 
 std::string topology_problem(const MeshTopology& topology) {
@@ -112,21 +128,26 @@ std::string topology_problem(const MeshTopology& topology) {
 std::vector<Vec3> spherical_map(const Mesh& mesh, const SphmapOptions& options) {
   ProgressiveMesh pm = simplify_to_tetrahedron(mesh);
   Refinement refinement(mesh, pm);
-  DensityOptions level{options.level_sweeps, options.epsilon};
+  std::vector<Vec3> points(mesh.n_vertices());
+  for (auto v : mesh.vertices()) points[v.idx()] = mesh.point(v);
+  std::vector<double> area = represented_area(mesh, pm);
+  StretchOptions level{options.level_sweeps, options.epsilon};
   std::size_t vertices = 4;
   double next_level = 4 * options.growth;
   Progress progress("sphere", pm.splits.size());
   for (std::size_t k = pm.splits.size(); k-- > 0;) {
     refinement.split(k);
+    area[pm.splits[k].v1] -= area[pm.splits[k].v0];
     progress.step();
     if (++vertices >= next_level && k > 0) {
-      optimise_density(refinement.faces(), refinement.sphere(), level);
+      optimise_stretch(refinement.faces(), points, area, refinement.sphere(), level);
       next_level = vertices * options.growth;
     }
   }
   std::vector<Triangle> faces = refinement.faces();
   check_faces(mesh, faces);
-  optimise_density(faces, refinement.sphere(), DensityOptions{options.final_sweeps, options.epsilon});
+  optimise_stretch(faces, points, area, refinement.sphere(), StretchOptions{options.final_sweeps, options.epsilon});
+  optimise_density(faces, refinement.sphere(), DensityOptions{options.density_sweeps, options.epsilon});
   return std::move(refinement.sphere());
 }
 

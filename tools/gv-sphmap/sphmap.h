@@ -2,8 +2,9 @@
 // gv-sphmap's stage (the paper's §3.2 after Praun & Hoppe 2003): a bijective map of a closed genus-0
 // mesh onto the unit sphere with a uniform vertex sampling density. Simplify to a tetrahedron, put the
 // tetrahedron on the sphere, undo the collapses one vertex split at a time with each new vertex inside
-// the spherical kernel of its 1-ring, and optimise the density energy (Eq. 2, D0 = 1) every time the
-// mesh has grown by `growth` and once more at full resolution.
+// the spherical kernel of its 1-ring, and optimise the stretch (stretch.h) every time the mesh has grown
+// by `growth` and once more at full resolution; optionally end with sweeps of the density energy (Eq. 2,
+// D0 = 1).
 #include "libshared/mesh.h"
 #include "libshared/mesh_topology.h"
 #include "tools/gv-sphmap/spherical_triangle.h"
@@ -14,9 +15,10 @@
 namespace gv::sphmap {
 
 struct SphmapOptions {
-  double growth = 1.5;     // optimise whenever the vertex count has grown by this factor
-  int level_sweeps = 5;    // optimisation sweeps at each of those levels
-  int final_sweeps = 100;  // and at full resolution
+  double growth = 1.5;     // optimise the stretch whenever the vertex count has grown by this factor
+  int level_sweeps = 5;    // stretch sweeps at each of those levels
+  int final_sweeps = 20;   // and at full resolution
+  int density_sweeps = 0;  // then sweeps of the density energy (Eq. 2, D0 = 1)
   double epsilon = 1e-4;   // a sweep in which no vertex moves further than this ends the optimisation
 };
 

@@ -1,0 +1,29 @@
+#pragma once
+// Stretch optimisation on the sphere (Praun & Hoppe 2003, after Sander et al. 2001): each vertex moves to
+// lower the L2 stretch of its 1-ring, Σ A(Δ) (Γ² + γ²) / 2 over the faces, where Γ, γ are the singular
+// values of the affine map from the spherical triangle's chord triangle to the surface triangle and A(Δ)
+// is the surface triangle's area. The energy grows without bound as a spherical triangle shrinks, so it
+// gives every part of the surface room on the sphere in proportion to its area; every move is also kept
+// inside the vertex's kernel, so no face flips.
+#include "tools/gv-sphmap/progressive_mesh.h"
+#include "tools/gv-sphmap/spherical_triangle.h"
+
+#include <vector>
+
+namespace gv::sphmap {
+
+struct StretchOptions {
+  int sweeps = 5;         // at most this many passes over all vertices
+  double epsilon = 1e-4;  // stop once no vertex moves further than this fraction of its ring's size
+};
+
+// Optimises the positions on the sphere of the vertices the faces use, against the surface positions
+// `points` (#V, the mesh's) and the surface area each vertex stands for (#V; at full resolution a third
+// of its faces' areas, at a coarse level also that of the vertices collapsed into it), which each vertex
+// shares out evenly among its faces; returns the number of sweeps done. Vertices move colour by colour of a vertex
+// colouring, so the result is the same whatever the thread count.
+int optimise_stretch(const std::vector<Triangle>& faces, const std::vector<Vec3>& points,
+                     const std::vector<double>& vertex_area, std::vector<Vec3>& sphere,
+                     const StretchOptions& options);
+
+} // namespace gv::sphmap
