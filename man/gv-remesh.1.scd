@@ -1,0 +1,76 @@
+gv-remesh(1)
+
+# NAME
+
+gv-remesh - resample a spherically parameterized mesh into an octahedral geometry image
+
+# SYNOPSIS
+
+*gv-remesh* [_options_] _SPHERE.ply_ *-o* _FRAME.exr_ [*--ply* _SURFACE.ply_]
+
+# DESCRIPTION
+
+*gv-remesh* takes a closed genus-0 mesh carrying its spherical embedding (the "sphere" vertex property
+that *gv-sphmap*(1) writes) and resamples it onto the regular 1-to-4 subdivided octahedron, unfolded into
+an N×N geometry image in the octahedral layout of Praun & Hoppe: one pole at the centre, the other at the
+four corners, the equator on the inner diamond (Starck, Miller & Hilton, "Video-Based Character
+Animation", Sec. 3.3).
+
+The grid's vertices are first relaxed towards the mesh's sampling density on the sphere (the paper's
+Eq. 3, after Zhou et al.): each iteration moves a vertex towards the mean of its neighbours weighted by
+the ratio of the mesh's density to the grid's, so that the image spends its samples where the mesh has
+its detail. Each pixel's direction is then located in the spherical mesh through a grid over the cube
+map of directions, and the position, normal and vertex colour are interpolated barycentrically in the
+triangle that holds it. Border pixels that stand for the same point of the sphere (G[0][k] = G[0][N-1-k]
+and likewise on each side; the four corners) are computed once and hold identical values.
+
+Size 255 is the paper's: the 257×257 grid is relaxed and resampled onto 255×255, which fits a 256×256
+texture.
+
+# OPTIONS
+
+*-o, --output* _FILE_
+	The geometry image, OpenEXR: P.X P.Y P.Z float, N.X N.Y N.Z half, and R G B half when the mesh has
+	vertex colours.
+
+*--ply* _FILE_
+	Also write the image's surface as a binary PLY mesh: one vertex per point of the sphere (mirrored
+	border pixels merged) and the file's triangulation, so that *gv-diff*(1) can measure it against the
+	input mesh.
+
+*--size* _N_
+	The image size: 2^k+1 from 3 to 4097, or 255. Default 257.
+
+*--relax-iterations* _K_
+	Iterations of the density-weighted Laplacian (Eq. 3). 0 keeps the regular octahedron.
+
+*--relax-step* _F_
+	The fraction of each Laplacian step taken, in [0, 1].
+
+*-q, --quiet*, *-v, --verbose*, *--threads* _N_, *--stats* _FILE_, *-h, --help*, *--version*
+	As for every gv tool. *--stats* writes the timings (read, index, relax, resample, write) as JSON. The
+	output does not depend on *--threads*.
+
+# EXIT STATUS
+
+*0*
+	Success.
+
+*1*
+	Bad input: a missing or malformed mesh, a mesh without the "sphere" property, or one whose sphere
+	property is not an embedding. One line "gv-remesh: FILE: reason" on stderr and no output left behind.
+
+*2*
+	Bad usage: an unknown option, a size that is neither 2^k+1 nor 255, no output named.
+
+# EXAMPLES
+
+	gv-sphmap mesh.ply -o sphere.ply++
+gv-remesh sphere.ply -o frame.exr
+
+	gv-remesh --size 255 sphere.ply -o frame.exr --ply surface.ply++
+gv-diff mesh.ply surface.ply
+
+# SEE ALSO
+
+*gv-sphmap*(1), *gv-diff*(1), *gv-video*(1), *gv-info*(1)

@@ -1,0 +1,168 @@
+#include "tools/gv-remesh/remesh.h"
+
+#include "libshared/error.h"
+#include "libshared/octahedral.h"
+#include "libshared/parallel_for.h"
+#include "libshared/stats.h"
+#include "tools/gv-remesh/octahedral_grid.h"
+#include "tools/gv-remesh/relax.h"
+#include "tools/gv-remesh/sphere_locator.h"
+
+#include <Eigen/Geometry>
+
+#include <cmath>
+#include <numbers>
+
+namespace gv::remesh {
+namespace {
+
+Eigen::Vector3d vec(const OpenMesh::Vec3d& p) { return {p[0], p[1], p[2]}; }
+
+// Directions of every pixel of the N×N image from the relaxed directions of the M×M grid: the same
+// grid when M = N, else bilinear in the M grid at the pixel's (u, v), which keeps border points on the
+// border.
+std::vector<Eigen::Vector3d> pixel_directions(const OctahedralGrid& grid, const std::vector<Eigen::Vector3d>& relaxed, int N) {
+  const int M = grid.N;
+  std::vector<Eigen::Vector3d> out(static_cast<std::size_t>(N) * N);
+  auto at = [&](int r, int c) -> const Eigen::Vector3d& {
+    return relaxed[static_cast<std::size_t>(grid.vertex_of[static_cast<std::size_t>(r) * M + c])];
+  };
+  const double scale = static_cast<double>(M - 1) / (N - 1);
+  for (int r = 0; r < N; ++r)
+    for (int c = 0; c < N; ++c) {
+      if (M == N) {
+        out[static_cast<std::size_t>(r) * N + c] = at(r, c);
+        continue;
+      }
+      double y = r * scale, x = c * scale;
+      int r0 = std::min(static_cast<int>(y), M - 2), c0 = std::min(static_cast<int>(x), M - 2);
+      double fy = y - r0, fx = x - c0;
+      Eigen::Vector3d d = (1 - fy) * ((1 - fx) * at(r0, c0) + fx * at(r0, c0 + 1)) +
+                          fy * ((1 - fx) * at(r0 + 1, c0) + fx * at(r0 + 1, c0 + 1));
+      out[static_cast<std::size_t>(r) * N + c] = d.normalized();
+    }
+  return out;
+}
+
+} // namespace
+
+SphericalMesh spherical_mesh(const Mesh& mesh, const std::string& path, bool colours) {
+  OpenMesh::VPropHandleT<OpenMesh::Vec3d> handle;
+  if (!mesh.get_property_handle(handle, kSphereProperty))
+    throw Error(path, "no \"sphere\" property (make it with gv-sphmap)");
+  SphericalMesh m;
+  for (auto v : mesh.vertices()) {
+    Eigen::Vector3d s = vec(mesh.property(handle, v));
+    if (!s.allFinite() || std::abs(s.norm() - 1) > 1e-3)
+      throw Error(path, "sphere direction of vertex " + std::to_string(v.idx()) + " is not a unit vector");
+    m.sphere.push_back(s.normalized());
+    m.position.push_back(vec(mesh.point(v)));
+    Eigen::Vector3d n = vec(mesh.normal(v));
+    m.normal.push_back(n.allFinite() && n.norm() > 0 ? n.normalized() : Eigen::Vector3d::Zero());
+    if (colours) {
+      auto c = mesh.color(v);
+      m.colour.emplace_back(c[0] / 255.0f, c[1] / 255.0f, c[2] / 255.0f);
+    }
+  }
+  for (auto f : mesh.faces()) {
+    std::array<int, 3> t{};
+    int k = 0;
+    for (auto v : mesh.fv_range(f)) t[static_cast<std::size_t>(k++)] = v.idx();
+    m.faces.push_back(t);
+  }
+  if (m.faces.empty()) throw Error(path, "no faces");
+  long folded = 0;
+  double area = 0;
+  for (const auto& t : m.faces) {
+    const Eigen::Vector3d &a = m.sphere[t[0]], &b = m.sphere[t[1]], &c = m.sphere[t[2]];
+    double triple = a.dot(b.cross(c));
+    if (!(triple > 0)) ++folded;
+    area += 2 * std::atan2(triple, 1 + a.dot(b) + b.dot(c) + c.dot(a));
+  }
+  if (folded > 0) throw Error(path, "the \"sphere\" property is not an embedding: " + std::to_string(folded) +
+                                        " of " + std::to_string(m.faces.size()) + " triangles folded or degenerate");
+  if (std::abs(area / (4 * std::numbers::pi) - 1) > 1e-3)
+    throw Error(path, "the \"sphere\" property covers the sphere " + std::to_string(area / (4 * std::numbers::pi)) +
+                          " times, not once");
+  return m;
+}
+
+bool valid_size(int N) {
+  if (N == 255) return true;
+  for (int k = 1; k <= 12; ++k)
+    if (N == (1 << k) + 1) return true;
+  return false;
+}
+
+GeometryImage remesh(const SphericalMesh& mesh, const RemeshOptions& options) {
+  const int N = options.size;
+  Timer index_timer("index");
+  SphereLocator locator(mesh.sphere, mesh.faces);
+  index_timer.stop();
+
+  std::vector<Eigen::Vector3d> direction;
+  if (options.relax_iterations > 0) {
+    Timer timer("relax");
+    OctahedralGrid grid = octahedral_grid(N == 255 ? 257 : N);
+    std::vector<double> density = spherical_density(mesh.sphere, mesh.faces);
+    auto relaxed = relax_grid(grid, locator, mesh.faces, density, {options.relax_iterations, options.relax_step});
+    direction = pixel_directions(grid, relaxed, N);
+  } else {
+    direction.resize(static_cast<std::size_t>(N) * N);
+    for (int r = 0; r < N; ++r)
+      for (int c = 0; c < N; ++c) direction[static_cast<std::size_t>(r) * N + c] = octahedral_direction(r, c, N);
+  }
+
+  Timer timer("resample");
+  GeometryImage image;
+  image.size = N;
+  const std::size_t pixels = static_cast<std::size_t>(N) * N;
+  image.position.resize(pixels);
+  image.normal.resize(pixels);
+  if (!mesh.colour.empty()) image.colour.resize(pixels);
+  // Row by row, each pixel's search starting from its left neighbour's triangle; mirrored border pixels
+  // are copied from their representative afterwards.
+  parallel_for(static_cast<std::size_t>(N), [&](std::size_t r) {
+    long hint = -1;
+    for (int c = 0; c < N; ++c) {
+      const std::size_t i = r * N + c;
+      if (octahedral_representative(static_cast<int>(i), N) != static_cast<int>(i)) continue;
+      auto hit = locator.locate(direction[i], hint);
+      hint = hit.face;
+      const auto& t = mesh.faces[static_cast<std::size_t>(hit.face)];
+      const Eigen::Vector3d& w = hit.weights;
+      image.position[i] = (w[0] * mesh.position[t[0]] + w[1] * mesh.position[t[1]] + w[2] * mesh.position[t[2]]).cast<float>();
+      Eigen::Vector3d n = w[0] * mesh.normal[t[0]] + w[1] * mesh.normal[t[1]] + w[2] * mesh.normal[t[2]];
+      image.normal[i] = (n.norm() > 0 ? n.normalized() : direction[i]).cast<float>();
+      if (!mesh.colour.empty())
+        image.colour[i] = w.cast<float>()[0] * mesh.colour[t[0]] + w.cast<float>()[1] * mesh.colour[t[1]] +
+                          w.cast<float>()[2] * mesh.colour[t[2]];
+    }
+  });
+  mirror_sync(image.position, N);
+  mirror_sync(image.normal, N);
+  if (!image.colour.empty()) mirror_sync(image.colour, N);
+  return image;
+}
+
+Mesh geometry_image_mesh(const GeometryImage& image) {
+  OctahedralGrid grid = octahedral_grid(image.size);
+  Mesh mesh;
+  const bool colours = !image.colour.empty();
+  for (int v = 0; v < grid.vertices(); ++v) {
+    auto p = static_cast<std::size_t>(grid.pixel[static_cast<std::size_t>(v)]);
+    const auto& x = image.position[p];
+    auto h = mesh.add_vertex(Mesh::Point(x.x(), x.y(), x.z()));
+    if (colours) {
+      Eigen::Vector3f c = (image.colour[p].cwiseMax(0.0f).cwiseMin(1.0f) * 255.0f).array().round();
+      mesh.set_color(h, Mesh::Color(static_cast<unsigned char>(c.x()), static_cast<unsigned char>(c.y()),
+                                    static_cast<unsigned char>(c.z())));
+    }
+  }
+  for (const auto& t : grid.triangles)
+    mesh.add_face(Mesh::VertexHandle(t[0]), Mesh::VertexHandle(t[1]), Mesh::VertexHandle(t[2]));
+  mesh.update_normals();
+  return mesh;
+}
+
+} // namespace gv::remesh

@@ -1,0 +1,47 @@
+#pragma once
+// gv-remesh's stage (the paper's §3.3): a spherically parameterized mesh resampled onto the regular
+// subdivided octahedron, relaxed to the mesh's sampling density, and unfolded into an octahedral
+// geometry image (libshared/octahedral.h).
+#include "formats/geometry_image.h"
+#include "libshared/mesh.h"
+
+#include <Eigen/Core>
+
+#include <array>
+#include <string>
+#include <vector>
+
+namespace gv::remesh {
+
+// The mesh as arrays: #V positions, unit sphere directions and unit normals, #V colours or none, #F
+// triangles.
+struct SphericalMesh {
+  std::vector<Eigen::Vector3d> position, sphere, normal;
+  std::vector<Eigen::Vector3f> colour;
+  std::vector<std::array<int, 3>> faces;
+};
+
+// The arrays of a mesh read from `path`; throws gv::Error(path, reason) when it has no "sphere" property,
+// or when that property is not an embedding of the sphere (a non-unit direction, a folded triangle, a
+// total spherical area other than 4π).
+SphericalMesh spherical_mesh(const Mesh& mesh, const std::string& path, bool colours);
+
+struct RemeshOptions {
+  int size = 257;            // N: 2^k + 1, or 255 (sampled through the relaxed 257² grid)
+  int relax_iterations = 0;  // Eq. 3 iterations
+  double relax_step = 0.5;   // fraction of the Laplacian applied per iteration
+};
+
+// True for the sizes gv-remesh makes: 2^k + 1 (3 … 4097) and 255.
+bool valid_size(int N);
+
+// The geometry image: at each pixel the position, normal and colour (when the mesh has colours)
+// interpolated barycentrically in the mesh triangle that holds the pixel's relaxed direction. Border
+// pixels identified with each other hold the same values.
+GeometryImage remesh(const SphericalMesh& mesh, const RemeshOptions& options);
+
+// The image's surface as a closed mesh: one vertex per point of the sphere (mirrored border pixels
+// merged), the file's triangulation (octahedral_triangles), so that gv-diff can measure it.
+Mesh geometry_image_mesh(const GeometryImage& image);
+
+} // namespace gv::remesh

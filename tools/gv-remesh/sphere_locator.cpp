@@ -1,0 +1,124 @@
+#include "tools/gv-remesh/sphere_locator.h"
+
+#include <Eigen/Geometry>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace gv::remesh {
+namespace {
+
+// A cube face: the axis k of the largest |component| and its sign.
+int cube_face(const Eigen::Vector3d& d) {
+  int k = 0;
+  for (int j = 1; j < 3; ++j)
+    if (std::abs(d[j]) > std::abs(d[k])) k = j;
+  return 2 * k + (d[k] < 0 ? 1 : 0);
+}
+
+// Gnomonic coordinates on face `face`, in [−1, 1]² for directions inside it.
+Eigen::Vector2d gnomonic(const Eigen::Vector3d& d, int face) {
+  int k = face / 2;
+  double axis = std::abs(d[k]);
+  return {d[(k + 1) % 3] / axis, d[(k + 2) % 3] / axis};
+}
+
+} // namespace
+
+SphereLocator::SphereLocator(const std::vector<Eigen::Vector3d>& sphere, const std::vector<std::array<int, 3>>& faces)
+    : sphere_(sphere), faces_(faces) {
+  // About one triangle per cell over the six faces.
+  cells_ = std::clamp(static_cast<int>(std::sqrt(static_cast<double>(faces.size()) / 6.0)), 1, 1024);
+  const std::size_t per_face = static_cast<std::size_t>(cells_) * cells_;
+  // A spherical triangle that reaches into a face's region (|x_k| ≥ |x|/√3 on its side) with a corner
+  // behind the face's plane spans more than 35.26°: only such large triangles take a whole face.
+  const double small_span = std::cos(35.0 * 3.14159265358979323846 / 180.0);
+  const double slack = 1e-7;
+  std::vector<std::vector<std::uint32_t>> lists(6 * per_face);
+  for (std::size_t f = 0; f < faces.size(); ++f) {
+    const auto& t = faces[f];
+    const Eigen::Vector3d a = sphere[t[0]], b = sphere[t[1]], c = sphere[t[2]];
+    const double span = std::min({a.dot(b), b.dot(c), c.dot(a)});
+    for (int face = 0; face < 6; ++face) {
+      const int k = face / 2;
+      const double sign = face % 2 ? -1.0 : 1.0;
+      const double da = sign * a[k], db = sign * b[k], dc = sign * c[k];
+      int lo[2] = {0, 0}, hi[2] = {cells_ - 1, cells_ - 1};
+      if (da > 0 && db > 0 && dc > 0) {
+        Eigen::Vector2d pa = gnomonic(a, face), pb = gnomonic(b, face), pc = gnomonic(c, face);
+        Eigen::Vector2d bl = pa.cwiseMin(pb).cwiseMin(pc).array() - slack;
+        Eigen::Vector2d tr = pa.cwiseMax(pb).cwiseMax(pc).array() + slack;
+        if (bl.x() > 1 || bl.y() > 1 || tr.x() < -1 || tr.y() < -1) continue;
+        for (int j = 0; j < 2; ++j) {
+          lo[j] = std::clamp(static_cast<int>(std::floor((bl[j] + 1) * 0.5 * cells_)), 0, cells_ - 1);
+          hi[j] = std::clamp(static_cast<int>(std::floor((tr[j] + 1) * 0.5 * cells_)), 0, cells_ - 1);
+        }
+      } else if (da <= 0 && db <= 0 && dc <= 0) {
+        continue; // the triangle lies in the hemisphere behind the face
+      } else if (span > small_span) {
+        continue;
+      }
+      for (int i = lo[0]; i <= hi[0]; ++i)
+        for (int j = lo[1]; j <= hi[1]; ++j)
+          lists[face * per_face + static_cast<std::size_t>(i) * cells_ + j].push_back(static_cast<std::uint32_t>(f));
+    }
+  }
+  start_.assign(lists.size() + 1, 0);
+  for (std::size_t i = 0; i < lists.size(); ++i) start_[i + 1] = start_[i] + static_cast<std::uint32_t>(lists[i].size());
+  items_.reserve(start_.back());
+  for (const auto& list : lists) items_.insert(items_.end(), list.begin(), list.end());
+}
+
+std::size_t SphereLocator::cell(const Eigen::Vector3d& d) const {
+  int face = cube_face(d);
+  Eigen::Vector2d p = gnomonic(d, face);
+  int i = std::clamp(static_cast<int>(std::floor((p.x() + 1) * 0.5 * cells_)), 0, cells_ - 1);
+  int j = std::clamp(static_cast<int>(std::floor((p.y() + 1) * 0.5 * cells_)), 0, cells_ - 1);
+  return static_cast<std::size_t>(face) * cells_ * cells_ + static_cast<std::size_t>(i) * cells_ + j;
+}
+
+Eigen::Vector3d SphereLocator::weights(long f, const Eigen::Vector3d& d, double& sum) const {
+  const auto& t = faces_[static_cast<std::size_t>(f)];
+  const Eigen::Vector3d &a = sphere_[t[0]], &b = sphere_[t[1]], &c = sphere_[t[2]];
+  // Volumes of the tetrahedra (origin, d, edge): proportional to the barycentric weights of the point
+  // where the ray through d meets the plane of a, b, c.
+  Eigen::Vector3d w(d.dot(b.cross(c)), d.dot(c.cross(a)), d.dot(a.cross(b)));
+  sum = w.sum();
+  return w;
+}
+
+SphereLocator::Hit SphereLocator::locate(const Eigen::Vector3d& d, long hint) const {
+  Hit best;
+  double best_min = -std::numeric_limits<double>::infinity();
+  auto consider = [&](long f) {
+    double sum = 0;
+    Eigen::Vector3d w = weights(f, d, sum);
+    if (!(sum > 0)) return;
+    w /= sum;
+    double m = w.minCoeff();
+    if (m > best_min || (m == best_min && f < best.face)) {
+      best_min = m;
+      best.face = f;
+      best.weights = w;
+    }
+  };
+  if (hint >= 0) {
+    consider(hint);
+    // Strictly inside: no other triangle can hold d, so the answer is the one the cell would give.
+    if (best_min > 1e-12) return best;
+    best = Hit();
+    best_min = -std::numeric_limits<double>::infinity();
+  }
+  std::size_t c = cell(d);
+  for (std::uint32_t i = start_[c]; i < start_[c + 1]; ++i) consider(items_[i]);
+  if (best.face < 0 || best_min < -1e-9) {
+    // Only a map with gaps or folds (not an embedding) gets here: the closest triangle then stands in.
+    for (long f = 0; f < static_cast<long>(faces_.size()); ++f) consider(f);
+  }
+  best.weights = best.weights.cwiseMax(0.0);
+  best.weights /= best.weights.sum();
+  return best;
+}
+
+} // namespace gv::remesh

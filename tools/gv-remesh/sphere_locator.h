@@ -1,0 +1,44 @@
+#pragma once
+// Point location on a spherical triangle mesh: which triangle of the embedding holds a direction, and
+// where inside it. The index is a grid over each face of the cube map of directions; the gnomonic
+// projection onto a cube face maps great arcs to straight lines, so a triangle's cells are the box of its
+// projected corners. A query tests only the triangles of its cell.
+//
+//   SphereLocator locator(S, F);   // S: #V unit directions, F: #F triangles, counter-clockwise from outside
+//   auto hit = locator.locate(d);  // hit.face (row of F), hit.weights (barycentric, sum 1, each ≥ 0)
+#include <Eigen/Core>
+
+#include <array>
+#include <cstdint>
+#include <vector>
+
+namespace gv::remesh {
+
+class SphereLocator {
+public:
+  struct Hit {
+    long face = -1;
+    Eigen::Vector3d weights = Eigen::Vector3d::Zero();
+  };
+
+  SphereLocator(const std::vector<Eigen::Vector3d>& sphere, const std::vector<std::array<int, 3>>& faces);
+
+  // The triangle whose central projection holds d (any non-zero vector), with the barycentric weights of
+  // the ray through d on the triangle's plane. On a shared edge or vertex the triangle with the largest
+  // smallest weight wins, so that the answer is the same on every run. `hint`, a face tried first, makes
+  // a query next to the previous one cheap.
+  Hit locate(const Eigen::Vector3d& d, long hint = -1) const;
+
+private:
+  // Weights of d in face f, unnormalised sum in `sum` (≤ 0 when f faces away from d).
+  Eigen::Vector3d weights(long f, const Eigen::Vector3d& d, double& sum) const;
+  std::size_t cell(const Eigen::Vector3d& d) const;
+
+  const std::vector<Eigen::Vector3d>& sphere_;
+  const std::vector<std::array<int, 3>>& faces_;
+  int cells_ = 1;                   // per side of each cube face
+  std::vector<std::uint32_t> start_; // 6·cells²+1 offsets into items_
+  std::vector<std::uint32_t> items_;
+};
+
+} // namespace gv::remesh
