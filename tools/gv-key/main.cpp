@@ -10,6 +10,8 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <iostream>
 #include <optional>
 
@@ -28,6 +30,11 @@ cv::Mat read_image(const std::string& path) {
   std::error_code ec;
   if (!fs::exists(path, ec)) throw gv::Error(path, "no such file");
   if (fs::is_directory(path, ec)) throw gv::Error(path, "is a folder, not an image");
+  // libpng reports a cut-off file on stderr by itself; catch it first so that the error stays one line.
+  std::ifstream in(path, std::ios::binary);
+  std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  if (bytes.compare(0, 8, "\x89PNG\r\n\x1a\n") == 0 && bytes.find("IEND") == std::string::npos)
+    throw gv::Error(path, "truncated PNG (no IEND chunk)");
   cv::Mat image = cv::imread(path, cv::IMREAD_COLOR);
   if (image.empty()) throw gv::Error(path, "not an image OpenCV can read (empty, truncated or another format)");
   return image;
