@@ -16,3 +16,4 @@ target_include_directories(gv_shared PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(gv_shared PUBLIC CLI11::CLI11 nlohmann_json::nlohmann_json TBB::tbb Eigen3::Eigen
   Threads::Threads)
 target_link_libraries(gv_shared PUBLIC OpenMeshCore)
+gv_add_library(gv_camera_colour SOURCES camera_colour.cpp visibility.cpp LIBS opencv_core)
