@@ -1,0 +1,263 @@
+// reconstruction_bench: the figures of the reconstruction stages (gv-hull, gv-mc), as rows
+// "name<TAB>value<TAB>unit" on stdout, for scripts/bench-reconstruction.
+//
+//   reconstruction_bench distance NAME MESH TRUTH
+//       distances from MESH to the TRUTH surface and back, in millimetres (world in metres): mean and
+//       95th percentile each way, over points spread evenly by area on each surface.
+//   reconstruction_bench iou NAME CAPTURE MOTION FRAME MESH
+//       MESH rasterised into every camera of the capture and compared with the frame's masks: mean and
+//       lowest intersection over union.
+//   reconstruction_bench carve NAME CAPTURE MOTION FRAME VOXEL OUTDIR [THREADS]
+//       the visual hull of the frame at VOXEL metres and its Marching Cubes surface, timed in process
+//       (wall and CPU seconds), with the dense occupancy (OUTDIR/occupancy.npy, float32 z×y×x) and the
+//       scene (OUTDIR/scene.json: grid placement, cameras, mask files) written for the peer programs.
+#include "formats/capture.h"
+#include "formats/mesh.h"
+#include "libshared/parallel_for.h"
+#include "libshared/point_mesh_distance.h"
+#include "tools/gv-hull/visual_hull.h"
+#include "tools/gv-mc/marching_cubes.h"
+#include "tools/gv-mc/surface.h"
+
+#include <nlohmann/json.hpp>
+#include <tbb/global_control.h>
+
+#include <sys/resource.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <random>
+#include <string>
+#include <vector>
+
+namespace {
+
+struct Triangles {
+  Eigen::MatrixX3d V;
+  Eigen::MatrixX3i F;
+};
+
+Triangles read_triangles(const std::string& path) {
+  gv::RawMesh raw = gv::read_raw_mesh(path);
+  Triangles t;
+  t.V.resize(static_cast<Eigen::Index>(raw.points.size()), 3);
+  t.F.resize(static_cast<Eigen::Index>(raw.faces.size()), 3);
+  for (std::size_t i = 0; i < raw.points.size(); ++i)
+    t.V.row(static_cast<Eigen::Index>(i)) << raw.points[i][0], raw.points[i][1], raw.points[i][2];
+  for (std::size_t f = 0; f < raw.faces.size(); ++f)
+    t.F.row(static_cast<Eigen::Index>(f)) << raw.faces[f][0], raw.faces[f][1], raw.faces[f][2];
+  return t;
+}
+
+void row(const std::string& name, double value, const char* unit) {
+  std::printf("%s\t%.6g\t%s\n", name.c_str(), value, unit);
+}
+
+// n points spread by area (a fixed seed, so every run measures the same points): vertices alone would
+// weigh the finely tessellated parts of a surface more than the coarse ones.
+Eigen::MatrixX3d area_samples(const Triangles& t, int n) {
+  std::vector<double> cumulative(static_cast<std::size_t>(t.F.rows()));
+  double total = 0;
+  for (Eigen::Index f = 0; f < t.F.rows(); ++f) {
+    const Eigen::Vector3d a = t.V.row(t.F(f, 0)), b = t.V.row(t.F(f, 1)), c = t.V.row(t.F(f, 2));
+    total += 0.5 * (b - a).cross(c - a).norm();
+    cumulative[static_cast<std::size_t>(f)] = total;
+  }
+  std::mt19937_64 random(1);
+  std::uniform_real_distribution<double> unit(0, 1);
+  Eigen::MatrixX3d Q(n, 3);
+  for (int i = 0; i < n; ++i) {
+    const auto f = std::lower_bound(cumulative.begin(), cumulative.end(), unit(random) * total) - cumulative.begin();
+    const Eigen::Index face = std::min<Eigen::Index>(f, t.F.rows() - 1);
+    double u = unit(random), v = unit(random);
+    if (u + v > 1) u = 1 - u, v = 1 - v;
+    const Eigen::Vector3d a = t.V.row(t.F(face, 0)), b = t.V.row(t.F(face, 1)), c = t.V.row(t.F(face, 2));
+    Q.row(i) = (a + u * (b - a) + v * (c - a)).transpose();
+  }
+  return Q;
+}
+
+// Distances in millimetres from the samples of `from` to the surface `to`, sorted.
+std::vector<double> distances_mm(const Triangles& from, const Triangles& to) {
+  gv::PointMeshDistance surface(to.V, to.F);
+  std::vector<double> d;
+  for (const auto& c : surface.closest(area_samples(from, 200000))) d.push_back(1000 * std::sqrt(c.squared_distance));
+  std::sort(d.begin(), d.end());
+  return d;
+}
+
+void print_distances(const std::string& name, const std::vector<double>& d) {
+  double sum = 0;
+  for (double x : d) sum += x;
+  row(name + "_mean", sum / static_cast<double>(d.size()), "mm");
+  row(name + "_p95", d[static_cast<std::size_t>(0.95 * static_cast<double>(d.size() - 1))], "mm");
+}
+
+int distance(const std::string& name, const std::string& mesh, const std::string& truth) {
+  const Triangles a = read_triangles(mesh), b = read_triangles(truth);
+  print_distances(name + "/mesh_to_truth", distances_mm(a, b));
+  print_distances(name + "/truth_to_mesh", distances_mm(b, a));
+  return 0;
+}
+
+// The pixels whose centres the mesh covers in a camera: every triangle with all corners in front of
+// it, drawn straight between its projected corners (exact in the limit of small triangles).
+cv::Mat coverage(const gv::Camera& camera, const Triangles& t) {
+  cv::Mat covered(camera.height, camera.width, CV_8U, cv::Scalar(0));
+  std::vector<Eigen::Vector2d> pixel(static_cast<std::size_t>(t.V.rows()));
+  std::vector<bool> front(pixel.size());
+  for (Eigen::Index i = 0; i < t.V.rows(); ++i) {
+    const Eigen::Vector3d X = t.V.row(i);
+    front[static_cast<std::size_t>(i)] = camera.in_front(X);
+    if (front[static_cast<std::size_t>(i)]) pixel[static_cast<std::size_t>(i)] = camera.project(X);
+  }
+  for (Eigen::Index f = 0; f < t.F.rows(); ++f) {
+    const auto i = static_cast<std::size_t>(t.F(f, 0)), j = static_cast<std::size_t>(t.F(f, 1)),
+               k = static_cast<std::size_t>(t.F(f, 2));
+    if (!front[i] || !front[j] || !front[k]) continue;
+    const Eigen::Vector2d a = pixel[i], b = pixel[j], c = pixel[k];
+    const double area = (b - a).x() * (c - a).y() - (b - a).y() * (c - a).x();
+    if (area == 0) continue;
+    const int x0 = std::max(0, static_cast<int>(std::ceil(std::min({a.x(), b.x(), c.x()}))));
+    const int x1 = std::min(camera.width - 1, static_cast<int>(std::floor(std::max({a.x(), b.x(), c.x()}))));
+    const int y0 = std::max(0, static_cast<int>(std::ceil(std::min({a.y(), b.y(), c.y()}))));
+    const int y1 = std::min(camera.height - 1, static_cast<int>(std::floor(std::max({a.y(), b.y(), c.y()}))));
+    const double s = area > 0 ? 1 : -1;
+    for (int y = y0; y <= y1; ++y)
+      for (int x = x0; x <= x1; ++x) {
+        const Eigen::Vector2d p(x, y);
+        auto edge = [&](const Eigen::Vector2d& u, const Eigen::Vector2d& v) {
+          return s * ((v - u).x() * (p - u).y() - (v - u).y() * (p - u).x());
+        };
+        if (edge(a, b) >= 0 && edge(b, c) >= 0 && edge(c, a) >= 0) covered.at<std::uint8_t>(y, x) = 255;
+      }
+  }
+  return covered;
+}
+
+int iou(const std::string& name, const std::string& dir, const std::string& motion, int frame,
+        const std::string& mesh) {
+  const gv::Capture capture(dir);
+  const Triangles t = read_triangles(mesh);
+  const auto& cameras = capture.rig().cameras;
+  std::vector<double> ratio(cameras.size());
+  gv::parallel_for(cameras.size(), [&](std::size_t c) {
+    const cv::Mat mask = capture.mask(motion, static_cast<int>(c), frame) >= 128;
+    const cv::Mat drawn = coverage(cameras[c], t);
+    const double both = cv::countNonZero(mask & drawn), either = cv::countNonZero(mask | drawn);
+    ratio[c] = either > 0 ? both / either : 1;
+  });
+  double sum = 0;
+  for (double r : ratio) sum += r;
+  row(name + "/iou_mean", sum / static_cast<double>(ratio.size()), "");
+  row(name + "/iou_min", *std::min_element(ratio.begin(), ratio.end()), "");
+  return 0;
+}
+
+struct Clock {
+  std::chrono::steady_clock::time_point wall = std::chrono::steady_clock::now();
+  double cpu = cpu_seconds();
+  static double cpu_seconds() {
+    rusage u{};
+    getrusage(RUSAGE_SELF, &u);
+    return static_cast<double>(u.ru_utime.tv_sec + u.ru_stime.tv_sec) +
+           1e-6 * static_cast<double>(u.ru_utime.tv_usec + u.ru_stime.tv_usec);
+  }
+  double wall_seconds() const { return std::chrono::duration<double>(std::chrono::steady_clock::now() - wall).count(); }
+  void report(const std::string& name) const {
+    row(name + "_wall", wall_seconds(), "s");
+    row(name + "_cpu", cpu_seconds() - cpu, "s");
+  }
+};
+
+void write_npy(const gv::VoxelGrid& grid, const std::string& path) {
+  std::string header = "{'descr': '<f4', 'fortran_order': False, 'shape': (" + std::to_string(grid.dims.z()) +
+                       ", " + std::to_string(grid.dims.y()) + ", " + std::to_string(grid.dims.x()) + "), }";
+  // NumPy's format 1.0: magic, version, a little-endian header length, the header padded to 64 bytes.
+  while ((10 + header.size() + 1) % 64 != 0) header += ' ';
+  header += '\n';
+  std::ofstream out(path, std::ios::binary);
+  const auto length = static_cast<std::uint16_t>(header.size());
+  out.write("\x93NUMPY\x01\x00", 8);
+  out.put(static_cast<char>(length & 0xff)).put(static_cast<char>(length >> 8));
+  out << header;
+  out.write(reinterpret_cast<const char*>(grid.value.data()), static_cast<std::streamsize>(grid.value.size() * 4));
+}
+
+nlohmann::json scene(const gv::Capture& capture, const std::string& motion, int frame, const gv::VoxelGrid& grid) {
+  nlohmann::json j;
+  j["origin"] = {grid.origin.x(), grid.origin.y(), grid.origin.z()};
+  j["voxel"] = grid.voxel;
+  j["dims"] = {grid.dims.x(), grid.dims.y(), grid.dims.z()};
+  for (std::size_t c = 0; c < capture.rig().cameras.size(); ++c) {
+    const auto& cam = capture.rig().cameras[c];
+    nlohmann::json k;
+    k["width"] = cam.width;
+    k["height"] = cam.height;
+    k["K"] = {cam.K(0, 0), cam.K(1, 1), cam.K(0, 2), cam.K(1, 2)};
+    k["R"] = {cam.R(0, 0), cam.R(0, 1), cam.R(0, 2), cam.R(1, 0), cam.R(1, 1), cam.R(1, 2),
+              cam.R(2, 0), cam.R(2, 1), cam.R(2, 2)};
+    k["t"] = {cam.t.x(), cam.t.y(), cam.t.z()};
+    k["mask"] = std::filesystem::absolute(capture.mask_path(motion, static_cast<int>(c), frame)).string();
+    j["cameras"].push_back(k);
+  }
+  return j;
+}
+
+int carve(const std::string& name, const std::string& dir, const std::string& motion, int frame, double voxel,
+          const std::string& out) {
+  const gv::Capture capture(dir);
+  std::vector<cv::Mat> masks;
+  for (int c = 0; c < static_cast<int>(capture.rig().cameras.size()); ++c) masks.push_back(capture.mask(motion, c, frame));
+  gv::HullOptions options;
+  options.voxel = voxel;
+  Clock hull_clock;
+  const gv::VoxelGrid hull = gv::visual_hull(capture.rig(), masks, options);
+  hull_clock.report(name + "/hull");
+  row(name + "/voxels", static_cast<double>(hull.value.size()), "");
+  row(name + "/occupied", static_cast<double>(hull.occupied()), "");
+  // The best of three, as the peer's figure is: Marching Cubes alone takes a fraction of a second, which
+  // the other work on a shared machine would otherwise dominate.
+  gv::TriangleSoup soup;
+  double mc_wall = INFINITY, mc_cpu = 0;
+  for (int run = 0; run < 3; ++run) {
+    Clock mc_clock;
+    soup = gv::marching_cubes(hull, 0.5f);
+    if (mc_clock.wall_seconds() < mc_wall) mc_wall = mc_clock.wall_seconds(), mc_cpu = Clock::cpu_seconds() - mc_clock.cpu;
+  }
+  row(name + "/marching_cubes_wall", mc_wall, "s");
+  row(name + "/marching_cubes_cpu", mc_cpu, "s");
+  Clock surface_clock;
+  const gv::Mesh mesh = gv::make_surface(soup, gv::SurfaceOptions{});
+  surface_clock.report(name + "/surface");
+  row(name + "/triangles", static_cast<double>(soup.triangles.size()), "");
+  std::filesystem::create_directories(out);
+  write_npy(hull, out + "/occupancy.npy");
+  std::ofstream(out + "/scene.json") << scene(capture, motion, frame, hull).dump(1) << "\n";
+  return 0;
+}
+
+} // namespace
+
+int main(int argc, char** argv) {
+  const std::vector<std::string> a(argv + 1, argv + argc);
+  try {
+    if (a.size() == 4 && a[0] == "distance") return distance(a[1], a[2], a[3]);
+    if (a.size() == 6 && a[0] == "iou") return iou(a[1], a[2], a[3], std::stoi(a[4]), a[5]);
+    if ((a.size() == 7 || a.size() == 8) && a[0] == "carve") {
+      const tbb::global_control threads(tbb::global_control::max_allowed_parallelism,
+                                        a.size() == 8 ? std::stoul(a[7]) : 2);
+      return carve(a[1], a[2], a[3], std::stoi(a[4]), std::stod(a[5]), a[6]);
+    }
+  } catch (const std::exception& e) {
+    std::cerr << "reconstruction_bench: " << e.what() << "\n";
+    return 1;
+  }
+  std::cerr << "usage: reconstruction_bench distance NAME MESH TRUTH | iou NAME CAPTURE MOTION FRAME MESH |"
+               " carve NAME CAPTURE MOTION FRAME VOXEL OUTDIR [THREADS]\n";
+  return 2;
+}

@@ -1,0 +1,87 @@
+// The reconstruction's accuracy floor: a visual hull at 1 cm from the true masks of a default gv-synth
+// capture (10 cameras, 720×576), meshed by Marching Cubes and smoothed, lies within the 8 mm mean
+// of the true surface both ways. The 95th-percentile floors sit above the figures scripts/bench-reconstruction
+// measures (about 15 mm from the truth to the mesh, where silhouettes cannot see into the concavities),
+// so that a regression, not the noise of one frame, fails them.
+#include "formats/capture.h"
+#include "formats/mesh.h"
+#include "libshared/point_mesh_distance.h"
+#include "tools/gv-hull/visual_hull.h"
+#include "tools/gv-mc/marching_cubes.h"
+#include "tools/gv-mc/surface.h"
+#include "tools/gv-synth/synth.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <numeric>
+
+#include <unistd.h>
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct Triangles {
+  Eigen::MatrixX3d V;
+  Eigen::MatrixX3i F;
+};
+
+Triangles triangles(const gv::Mesh& mesh) {
+  Triangles t;
+  t.V.resize(static_cast<Eigen::Index>(mesh.n_vertices()), 3);
+  t.F.resize(static_cast<Eigen::Index>(mesh.n_faces()), 3);
+  for (auto v : mesh.vertices()) {
+    const auto p = mesh.point(v);
+    t.V.row(v.idx()) << p[0], p[1], p[2];
+  }
+  for (auto f : mesh.faces()) {
+    int k = 0;
+    for (auto v : mesh.fv_range(f)) t.F(f.idx(), k++) = v.idx();
+  }
+  return t;
+}
+
+struct Figures {
+  double mean_mm = 0, p95_mm = 0;
+};
+
+// From the vertices of `from` (about evenly spaced on both meshes: 1 cm voxels, a 1.5 cm skin grid) to
+// the surface `to`.
+Figures distances(const Triangles& from, const Triangles& to) {
+  std::vector<double> d;
+  for (const auto& c : gv::PointMeshDistance(to.V, to.F).closest(from.V)) d.push_back(1000 * std::sqrt(c.squared_distance));
+  std::sort(d.begin(), d.end());
+  return {std::accumulate(d.begin(), d.end(), 0.0) / static_cast<double>(d.size()),
+          d[static_cast<std::size_t>(0.95 * static_cast<double>(d.size() - 1))]};
+}
+
+} // namespace
+
+TEST(Reconstruction, HullOfTrueMasksWithinEightMillimetres) {
+  const fs::path dir = fs::temp_directory_path() / ("gv-reconstruction-test-" + std::to_string(::getpid()));
+  gv::synth::SynthOptions synth;
+  synth.output = (dir / "cap").string();
+  synth.frames = 1;
+  synth.motions = {"walk"};
+  gv::synth::synthesize(synth);
+
+  // The true masks sit under truth/walk/mask/, which the capture reads as the masks of motion "truth/walk".
+  const gv::Capture capture(dir / "cap");
+  std::vector<cv::Mat> masks;
+  for (int c = 0; c < static_cast<int>(capture.rig().cameras.size()); ++c) masks.push_back(capture.mask("truth/walk", c, 0));
+  const gv::VoxelGrid hull = gv::visual_hull(capture.rig(), masks, gv::HullOptions{});
+  const Triangles mesh = triangles(gv::make_surface(gv::marching_cubes(hull, 0.5f), gv::SurfaceOptions{}));
+  const Triangles truth = triangles(gv::read_mesh((dir / "cap/truth/walk/0000.ply").string()));
+  fs::remove_all(dir);
+
+  const Figures out = distances(mesh, truth), back = distances(truth, mesh);
+  RecordProperty("mesh_to_truth_mean_mm", std::to_string(out.mean_mm));
+  RecordProperty("truth_to_mesh_mean_mm", std::to_string(back.mean_mm));
+  EXPECT_LE(out.mean_mm, 8.0);
+  EXPECT_LE(back.mean_mm, 8.0);
+  EXPECT_LE(out.p95_mm, 25.0);
+  EXPECT_LE(back.p95_mm, 25.0);
+}
