@@ -20,6 +20,19 @@ void print_error(const std::string& message) { std::cerr << g_tool << ": " << me
 
 } // namespace
 
+const CLI::Validator positive(
+    [](std::string& text) {
+      double v = 0;
+      return CLI::detail::lexical_cast(text, v) && v > 0 ? std::string() : std::string("must be positive");
+    },
+    "POSITIVE");
+const CLI::Validator non_negative(
+    [](std::string& text) {
+      double v = 0;
+      return CLI::detail::lexical_cast(text, v) && v >= 0 ? std::string() : std::string("must not be negative");
+    },
+    "NON-NEGATIVE");
+
 const std::string& tool_name() { return g_tool; }
 const std::string& provenance() { return g_provenance; }
 const CommonOptions& common_options() { return g_common; }

@@ -38,6 +38,10 @@ private:
   CommonOptions common_;
 };
 
+// Option checks with plain messages ("--voxel: must be positive"), for CLI11's ->check().
+extern const CLI::Validator positive;     // > 0
+extern const CLI::Validator non_negative; // >= 0
+
 // The running tool's name ("gv-info"), for messages.
 const std::string& tool_name();
 // "gv-info 0.1.0 ARGS...": what made a file, for its header. No date, no host: outputs stay byte-stable.

@@ -74,13 +74,13 @@ int main(int argc, char** argv) {
   auto& app = cli.app();
   app.add_option("CAPTURE", o.capture, "Capture folder (cameras.yaml, masks)")->required();
   app.add_option("--motion", o.motion, "Motion to read")->required();
-  app.add_option("--frame", o.frame, "Frame number")->required()->check(CLI::NonNegativeNumber);
+  app.add_option("--frame", o.frame, "Frame number")->required()->check(gv::non_negative);
   app.add_option("-o,--output", o.output, "Output volume (.vdb)")->required();
-  app.add_option("--voxel", o.voxel, "Voxel edge length in metres")->capture_default_str()->check(CLI::PositiveNumber);
+  app.add_option("--voxel", o.voxel, "Voxel edge length in metres")->capture_default_str()->check(gv::positive);
   app.add_option("--box", o.box, "Carving box XMIN YMIN ZMIN XMAX YMAX ZMAX in world units (default: from the silhouette cones)")
       ->expected(6);
   app.add_option("--min-views", o.min_views, "Keep a voxel that at most N-K cameras reject (default: all N)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(gv::non_negative);
   app.add_option("--subsamples", o.subsamples, "Samples per axis in a surface voxel, for a fractional occupancy")
       ->capture_default_str()->check(CLI::Range(1, 8));
   app.add_option("--outside", o.outside, "What a camera says of a point outside its image: reject or ignore")

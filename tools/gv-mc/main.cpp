@@ -57,7 +57,7 @@ int main(int argc, char** argv) {
   app.add_option("-o,--output", o.output, "Output mesh (.ply)")->required();
   app.add_option("--iso", o.iso, "Iso value of the occupancy")->capture_default_str()->check(CLI::Range(0.0, 1.0));
   app.add_option("--smooth", o.surface.smoothing, "Taubin smoothing iterations")->capture_default_str()
-      ->check(CLI::NonNegativeNumber);
+      ->check(gv::non_negative);
   app.add_option("--lambda", o.surface.lambda, "Taubin shrink factor")->capture_default_str()->check(CLI::Range(0.0, 1.0));
   app.add_option("--mu", o.surface.mu, "Taubin inflate factor (negative, |mu| > lambda)")->capture_default_str()
       ->check(CLI::Range(-1.0, 0.0));
