@@ -81,7 +81,7 @@ drag: pan; wheel: zoom. *f*: follow the character. *c*: the rig's cameras in tur
 *--dry-run*
 	Run the control for *--frames* frames without OpenGL, for *--trace*.
 
-*-q*, *-v*, *--threads* _N_, *--stats* _FILE_, *-h*, *--help*, *--version*
+*-q*, *--quiet*, *-v*, *--verbose*, *--threads* _N_, *--stats* _FILE_, *-h*, *--help*, *--version*
 	As for every gv tool; *--stats* holds the load, upload and total seconds and the texture bytes.
 
 # EXIT STATUS

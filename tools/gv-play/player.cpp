@@ -323,7 +323,7 @@ int play(const PlayOptions& o) {
     }
     if (o.status) {
       char line[256];
-      std::snprintf(line, sizeof line, "%s  frame %d/%d  %.1f fps  lod %d²%s", clip.name.c_str(), playback.frame(),
+      std::snprintf(line, sizeof line, "%s  frame %d/%d  %.1f fps  lod %d%s", clip.name.c_str(), playback.frame(),
                     clip.frames, fps, levels[f.lod], input.paused ? "  paused" : "");
       f.status = line;
     }
