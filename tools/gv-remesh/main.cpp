@@ -1,16 +1,20 @@
 // gv-remesh SPHERE.ply -o FRAME.exr: the spherically parameterized mesh as an octahedral geometry image
 // (the paper's §3.3).
+#include "formats/capture.h"
 #include "formats/geometry_image.h"
 #include "formats/mesh.h"
 #include "libshared/cli.h"
 #include "libshared/error.h"
 #include "libshared/stats.h"
+#include "tools/gv-remesh/colour.h"
 #include "tools/gv-remesh/remesh.h"
 
 namespace {
 
 struct Options {
   std::string input, output, ply;
+  std::string capture, motion, exclude_camera;
+  int frame = -1;
   gv::remesh::RemeshOptions remesh;
 };
 
@@ -18,6 +22,8 @@ int run(const Options& o) {
   if (!gv::remesh::valid_size(o.remesh.size))
     throw gv::UsageError("--size " + std::to_string(o.remesh.size) + ": not 2^k+1 (3 ... 4097) or 255");
   if (o.output.empty() && o.ply.empty()) throw gv::UsageError("nothing to write: give -o or --ply");
+  if (!o.capture.empty() && (o.motion.empty() || o.frame < 0))
+    throw gv::UsageError("--capture needs --motion and --frame");
   gv::MeshContents contents;
   gv::remesh::SphericalMesh mesh;
   {
@@ -26,6 +32,17 @@ int run(const Options& o) {
   }
   gv::GeometryImage image = gv::remesh::remesh(mesh, o.remesh);
   auto& s = gv::stats();
+  if (!o.capture.empty()) {
+    gv::Timer timer("colour");
+    gv::Capture capture(o.capture);
+    const auto& cameras = capture.rig().cameras;
+    int exclude = o.exclude_camera.empty() ? -1 : capture.rig().index(o.exclude_camera, o.capture);
+    std::vector<cv::Mat> images;
+    for (int c = 0; c < static_cast<int>(cameras.size()); ++c)
+      images.push_back(c == exclude ? cv::Mat() : capture.image(o.motion, c, o.frame));
+    long seen = gv::remesh::colour_from_cameras(image, cameras, images, exclude);
+    s["pixels_seen"] = seen;
+  }
   s["vertices"] = mesh.position.size();
   s["faces"] = mesh.faces.size();
   s["size"] = image.size;
@@ -52,5 +69,9 @@ int main(int argc, char** argv) {
       ->capture_default_str()->check(CLI::Range(0, 100000));
   app.add_option("--relax-step", o.remesh.relax_step, "Fraction of the Laplacian step taken per iteration")
       ->capture_default_str()->check(CLI::Range(0.0, 1.0));
+  app.add_option("--capture", o.capture, "Colour each pixel from this capture tree's cameras");
+  app.add_option("--motion", o.motion, "With --capture, the motion");
+  app.add_option("--frame", o.frame, "With --capture, the frame")->check(CLI::Range(0, 1000000));
+  app.add_option("--exclude-camera", o.exclude_camera, "With --capture, leave this camera out (to judge the colour)");
   return cli.run(argc, argv, [&] { return run(o); });
 }

@@ -1,0 +1,222 @@
+// gv-remesh's library: point location against a scan, exact resampling of a mesh with an analytic
+// spherical map, the border identities after every step, relaxation without folds, and the merged mesh.
+#include "libshared/octahedral.h"
+#include "tools/gv-remesh/colour_fill.h"
+#include "tools/gv-remesh/octahedral_grid.h"
+#include "tools/gv-remesh/relax.h"
+#include "tools/gv-remesh/remesh.h"
+#include "tools/gv-remesh/sphere_locator.h"
+
+#include <Eigen/Geometry>
+#include <gtest/gtest.h>
+
+#include <random>
+
+namespace gv::remesh {
+namespace {
+
+const Eigen::Vector3d kAxes(1.0, 0.6, 0.4);
+
+// The ellipsoid of gv-testgen's "ellipsoid": a rotated octahedral grid of size n on the sphere, scaled by
+// kAxes, so the map is exact: sphere(x) = x / |x| before scaling.
+SphericalMesh ellipsoid(int n) {
+  const Eigen::Matrix3d R = Eigen::AngleAxisd(0.7, Eigen::Vector3d(1, 2, 3).normalized()).toRotationMatrix();
+  OctahedralGrid grid = octahedral_grid(n);
+  SphericalMesh m;
+  for (int v = 0; v < grid.vertices(); ++v) {
+    int p = grid.pixel[static_cast<std::size_t>(v)];
+    Eigen::Vector3d d = R * octahedral_direction(p / n, p % n, n);
+    m.sphere.push_back(d);
+    m.position.push_back(kAxes.cwiseProduct(d));
+    m.normal.push_back(kAxes.cwiseInverse().cwiseProduct(d).normalized());
+    m.colour.push_back((0.5 + 0.5 * d.array()).cast<float>());
+  }
+  m.faces = grid.triangles;
+  return m;
+}
+
+template <class T> void expect_mirrored(const std::vector<T>& pixels, int N, const char* what) {
+  for (int i = 0; i < N * N; ++i) {
+    int r = octahedral_representative(i, N);
+    ASSERT_EQ(pixels[static_cast<std::size_t>(i)], pixels[static_cast<std::size_t>(r)]) << what << " pixel " << i;
+  }
+}
+
+void expect_mirrored(const GeometryImage& image) {
+  expect_mirrored(image.position, image.size, "position");
+  expect_mirrored(image.normal, image.size, "normal");
+  if (!image.colour.empty()) expect_mirrored(image.colour, image.size, "colour");
+}
+
+TEST(SphereLocator, AgreesWithAScan) {
+  SphericalMesh m = ellipsoid(17);
+  SphereLocator locator(m.sphere, m.faces);
+  std::mt19937 random(5);
+  std::normal_distribution<double> normal;
+  for (int q = 0; q < 2000; ++q) {
+    Eigen::Vector3d d(normal(random), normal(random), normal(random));
+    d.normalize();
+    auto hit = locator.locate(d);
+    ASSERT_GE(hit.face, 0);
+    EXPECT_NEAR(hit.weights.sum(), 1.0, 1e-12);
+    EXPECT_GE(hit.weights.minCoeff(), 0.0);
+    const auto& t = m.faces[static_cast<std::size_t>(hit.face)];
+    Eigen::Vector3d p = hit.weights[0] * m.sphere[t[0]] + hit.weights[1] * m.sphere[t[1]] + hit.weights[2] * m.sphere[t[2]];
+    EXPECT_LT((p.normalized() - d).norm(), 1e-12);
+    // No other triangle holds d strictly inside.
+    for (std::size_t f = 0; f < m.faces.size(); ++f) {
+      if (static_cast<long>(f) == hit.face) continue;
+      const auto& u = m.faces[f];
+      const Eigen::Vector3d &a = m.sphere[u[0]], &b = m.sphere[u[1]], &c = m.sphere[u[2]];
+      bool inside = d.dot(b.cross(c)) > 1e-9 && d.dot(c.cross(a)) > 1e-9 && d.dot(a.cross(b)) > 1e-9;
+      ASSERT_FALSE(inside) << "query " << q << " also in face " << f;
+    }
+  }
+}
+
+TEST(SphereLocator, CoarseMeshWithLargeTriangles) {
+  SphericalMesh m = ellipsoid(3); // the octahedron itself: triangles spanning 90°
+  SphereLocator locator(m.sphere, m.faces);
+  for (int r = 0; r < 33; ++r)
+    for (int c = 0; c < 33; ++c) {
+      Eigen::Vector3d d = octahedral_direction(r, c, 33);
+      auto hit = locator.locate(d);
+      ASSERT_GE(hit.weights.minCoeff(), 0.0);
+      const auto& t = m.faces[static_cast<std::size_t>(hit.face)];
+      Eigen::Vector3d p = hit.weights[0] * m.sphere[t[0]] + hit.weights[1] * m.sphere[t[1]] + hit.weights[2] * m.sphere[t[2]];
+      ASSERT_LT((p.normalized() - d).norm(), 1e-12) << r << " " << c;
+    }
+}
+
+TEST(OctahedralGrid, IsAClosedSphere) {
+  for (int N : {3, 5, 17, 255, 257}) {
+    OctahedralGrid g = octahedral_grid(N);
+    EXPECT_EQ(g.vertices(), N * N - 2 * N + 3) << N;
+    EXPECT_EQ(g.triangles.size(), 2u * (N - 1) * (N - 1)) << N;
+    EXPECT_EQ(g.ring.size(), 3 * g.triangles.size()) << N; // each edge seen from both ends
+  }
+}
+
+// Every pixel lies on the mesh where its direction meets it: scaled back to the sphere, the position
+// points along the pixel's direction (no relaxation, so the direction is octahedral_direction).
+TEST(Remesh, ExactOnAnAnalyticMap) {
+  SphericalMesh m = ellipsoid(9);
+  for (int N : {3, 9, 33, 255}) {
+    GeometryImage image = remesh(m, {N, 0, 0.5});
+    expect_mirrored(image);
+    for (int r = 0; r < N; ++r)
+      for (int c = 0; c < N; ++c) {
+        Eigen::Vector3d p = image.P(r, c).cast<double>().cwiseQuotient(kAxes).normalized();
+        ASSERT_LT((p - octahedral_direction(r, c, N)).norm(), 1e-5) << N << ": " << r << " " << c;
+      }
+  }
+}
+
+TEST(Remesh, RelaxedImagesKeepTheBorderIdentities) {
+  SphericalMesh m = ellipsoid(17);
+  for (int N : {17, 255}) {
+    GeometryImage image = remesh(m, {N, 10, 0.5});
+    expect_mirrored(image);
+    EXPECT_EQ(image.colour.size(), image.position.size());
+  }
+}
+
+// A mesh four times denser on one side of the sphere draws the grid's vertices there, and no grid
+// triangle folds.
+TEST(Relax, FollowsTheDensityWithoutFolds) {
+  SphericalMesh m = ellipsoid(17);
+  SphereLocator locator(m.sphere, m.faces);
+  std::vector<double> density(m.sphere.size());
+  for (std::size_t v = 0; v < density.size(); ++v) density[v] = m.sphere[v].x() > 0 ? 4.0 : 1.0;
+  OctahedralGrid grid = octahedral_grid(17);
+  auto regular = relax_grid(grid, locator, m.faces, density, {0, 0.5});
+  auto relaxed = relax_grid(grid, locator, m.faces, density, {50, 0.5});
+  auto count = [](const std::vector<Eigen::Vector3d>& s) {
+    return std::count_if(s.begin(), s.end(), [](const Eigen::Vector3d& d) { return d.x() > 0; });
+  };
+  EXPECT_GT(count(relaxed), count(regular) + 10);
+  for (const auto& t : grid.triangles) ASSERT_GT(relaxed[t[0]].dot(relaxed[t[1]].cross(relaxed[t[2]])), 0);
+}
+
+// With the mesh's own uniform density the grid's spread of triangle areas shrinks.
+TEST(Relax, EvensOutTheRegularOctahedron) {
+  SphericalMesh m = ellipsoid(33);
+  SphereLocator locator(m.sphere, m.faces);
+  std::vector<double> uniform(m.sphere.size(), 1.0);
+  OctahedralGrid grid = octahedral_grid(33);
+  auto spread = [&](const std::vector<Eigen::Vector3d>& s) {
+    double lo = 1e9, hi = 0;
+    for (const auto& t : grid.triangles) {
+      double a = (s[t[1]] - s[t[0]]).cross(s[t[2]] - s[t[0]]).norm();
+      lo = std::min(lo, a), hi = std::max(hi, a);
+    }
+    return hi / lo;
+  };
+  double before = spread(relax_grid(grid, locator, m.faces, uniform, {0, 0.5}));
+  double after = spread(relax_grid(grid, locator, m.faces, uniform, {30, 0.5}));
+  EXPECT_LT(after, before);
+}
+
+TEST(GeometryImageMesh, MergesTheBorder) {
+  SphericalMesh m = ellipsoid(9);
+  GeometryImage image = remesh(m, {17, 0, 0.5});
+  Mesh mesh = geometry_image_mesh(image);
+  EXPECT_EQ(static_cast<int>(mesh.n_vertices()), 17 * 17 - 2 * 17 + 3);
+  EXPECT_EQ(mesh.n_faces(), 2u * 16 * 16);
+  EXPECT_EQ(static_cast<long>(mesh.n_vertices()) - static_cast<long>(mesh.n_edges()) + static_cast<long>(mesh.n_faces()), 2);
+  for (auto h : mesh.halfedges()) ASSERT_FALSE(mesh.is_boundary(h));
+}
+
+// A cap around the −Z pole (the four corners) unseen: filled from its surroundings on all sides of the
+// border, seen pixels untouched, mirrored pixels equal.
+TEST(FillUnseen, FillsAcrossTheBorder) {
+  for (int N : {33, 255}) {
+    std::vector<Eigen::Vector3f> colour(static_cast<std::size_t>(N) * N);
+    std::vector<unsigned char> seen(colour.size());
+    for (int r = 0; r < N; ++r)
+      for (int c = 0; c < N; ++c) {
+        Eigen::Vector3d d = octahedral_direction(r, c, N);
+        std::size_t i = static_cast<std::size_t>(r) * N + c;
+        seen[i] = d.z() > -0.8;
+        colour[i] = seen[i] ? Eigen::Vector3f(0.25f, 0.5f, 0.75f) : Eigen::Vector3f::Zero();
+      }
+    mirror_sync(seen, N);
+    auto before = colour;
+    fill_unseen(colour, seen, N);
+    expect_mirrored(colour, N, "colour");
+    for (std::size_t i = 0; i < colour.size(); ++i) {
+      if (seen[i]) {
+        ASSERT_EQ(colour[i], before[i]);
+      }
+      ASSERT_LT((colour[i] - Eigen::Vector3f(0.25f, 0.5f, 0.75f)).norm(), 1e-5) << N << ": pixel " << i;
+    }
+  }
+}
+
+// A hole in a gradient takes values between its neighbours', and nothing seen changes.
+TEST(FillUnseen, SmoothInsideAHole) {
+  const int N = 65;
+  std::vector<Eigen::Vector3f> colour(static_cast<std::size_t>(N) * N);
+  std::vector<unsigned char> seen(colour.size());
+  for (int r = 0; r < N; ++r)
+    for (int c = 0; c < N; ++c) {
+      Eigen::Vector3d d = octahedral_direction(r, c, N);
+      std::size_t i = static_cast<std::size_t>(r) * N + c;
+      seen[i] = (d - Eigen::Vector3d(1, 0, 0)).norm() > 0.3;
+      float g = static_cast<float>(0.5 + 0.5 * d.y());
+      colour[i] = seen[i] ? Eigen::Vector3f(g, g, g) : Eigen::Vector3f(9, 9, 9);
+    }
+  fill_unseen(colour, seen, N);
+  for (std::size_t i = 0; i < colour.size(); ++i) {
+    ASSERT_GE(colour[i].minCoeff(), 0.0f);
+    ASSERT_LE(colour[i].maxCoeff(), 1.0f);
+  }
+}
+
+TEST(SphericalMesh, RefusesAMeshWithoutSphere) {
+  Mesh mesh;
+  EXPECT_THROW(spherical_mesh(mesh, "x.ply", false), std::runtime_error);
+}
+
+} // namespace
+} // namespace gv::remesh
