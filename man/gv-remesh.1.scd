@@ -6,7 +6,7 @@ gv-remesh - resample a spherically parameterized mesh into an octahedral geometr
 
 # SYNOPSIS
 
-*gv-remesh* [_options_] _SPHERE.ply_ *-o* _FRAME.exr_ [*--ply* _SURFACE.ply_]
+*gv-remesh* [_options_] _SPHERE.ply_ *-o* _FRAME.exr_ [*--ply* _SURFACE.ply_] [*--capture* _DIR_ *--motion* _M_ *--frame* _F_]
 
 # DESCRIPTION
 
@@ -46,6 +46,21 @@ texture.
 
 *--relax-step* _F_
 	The fraction of each Laplacian step taken, in [0, 1].
+
+*--capture* _DIR_
+	Colour each pixel from the cameras of this capture tree (*--motion* and *--frame* name the images):
+	the cosine-weighted blend of the cameras that see the pixel, the image's own surface as the occluder.
+	Pixels no camera saw are filled by multiresolution blending (Burt & Adelson) on the image, padded
+	across the border by the octahedral half-turn.
+
+*--motion* _NAME_
+	With *--capture*, the motion.
+
+*--frame* _F_
+	With *--capture*, the frame number.
+
+*--exclude-camera* _NAME_
+	With *--capture*, leave this camera out of the colouring, so that its image can judge the result.
 
 *-q, --quiet*, *-v, --verbose*, *--threads* _N_, *--stats* _FILE_, *-h, --help*, *--version*
 	As for every gv tool. *--stats* writes the timings (read, index, relax, resample, write) as JSON. The
