@@ -6,8 +6,7 @@ gv-synth - film a synthetic actor in a virtual blue-screen studio, with ground t
 
 # SYNOPSIS
 
-*gv-synth* -o _DIR_ [*--cameras* _N_] [*--size* _W_x_H_] [*--frames* _N_] [*--motions* _LIST_]
-[*--seed* _N_] [*--distortion* _K1_] [*--force*] [_options_]
+*gv-synth* -o _DIR_ [*--cameras* _N_] [*--size* _W_x_H_] [*--frames* _N_] [*--motions* _LIST_] [*--seed* _N_] [*--distortion* _K1_] [*--force*] [_options_]
 
 # DESCRIPTION
 
