@@ -5,8 +5,8 @@
 //       distances from MESH to the TRUTH surface and back, in millimetres (world in metres): mean and
 //       95th percentile each way, over points spread evenly by area on each surface.
 //   reconstruction_bench iou NAME CAPTURE MOTION FRAME MESH
-//       MESH rasterised into every camera of the capture and compared with the frame's masks: mean and
-//       lowest intersection over union.
+//       MESH rasterised into every camera of the capture and compared with the frame's masks: mean,
+//       lowest and highest intersection over union.
 //   reconstruction_bench carve NAME CAPTURE MOTION FRAME VOXEL OUTDIR [THREADS]
 //       the visual hull of the frame at VOXEL metres and its Marching Cubes surface, timed in process
 //       (wall and CPU seconds), with the dense occupancy (OUTDIR/occupancy.npy, float32 z×y×x) and the
@@ -155,6 +155,7 @@ int iou(const std::string& name, const std::string& dir, const std::string& moti
   for (double r : ratio) sum += r;
   row(name + "/iou_mean", sum / static_cast<double>(ratio.size()), "");
   row(name + "/iou_min", *std::min_element(ratio.begin(), ratio.end()), "");
+  row(name + "/iou_max", *std::max_element(ratio.begin(), ratio.end()), "");
   return 0;
 }
 

@@ -1,9 +1,10 @@
 #!/usr/bin/python3
 """open3d_carve.py SCENE_DIR NAME: Open3D's VoxelGrid.carve_silhouette on the grid that gv-hull carved
 (SCENE_DIR/scene.json from reconstruction_bench carve: the same origin, voxel size and voxel count, the
-same cameras and masks). Rows "name<TAB>value<TAB>unit" on stdout: wall and CPU seconds of the carving
-(masks read beforehand), the voxels it started from and those it kept. Open3D keeps a voxel unless all
-eight of its corners project outside a mask, so it keeps more than gv-hull, which tests voxel centres."""
+same cameras and masks). Rows "name<TAB>value<TAB>unit" on stdout: wall and CPU seconds of making the
+dense grid and, apart, of the carving (masks read beforehand), the voxels it started from and those it
+kept. Open3D keeps a voxel unless all eight of its corners project outside a mask, so it keeps more
+than gv-hull, which tests voxel centres."""
 import json
 import resource
 import sys
@@ -40,7 +41,10 @@ def main():
     wall, cpu = time.perf_counter(), cpu_seconds()
     grid = o3d.geometry.VoxelGrid.create_dense(corner, [0.0, 0.0, 0.0], voxel, dims[0] * voxel,
                                                dims[1] * voxel, dims[2] * voxel)
+    print(f"{name}/open3d_create_wall\t{time.perf_counter() - wall:.6g}\ts")
+    print(f"{name}/open3d_create_cpu\t{cpu_seconds() - cpu:.6g}\ts")
     voxels = len(grid.get_voxels())
+    wall, cpu = time.perf_counter(), cpu_seconds()
     for image, param in views:
         grid.carve_silhouette(image, param, keep_voxels_outside_image=False)
     print(f"{name}/open3d_carve_wall\t{time.perf_counter() - wall:.6g}\ts")
