@@ -2,6 +2,7 @@
 
 #include "libshared/error.h"
 #include "libshared/progress.h"
+#include "libshared/stats.h"
 #include "tools/gv-sphmap/density.h"
 #include "tools/gv-sphmap/kernel.h"
 #include "tools/gv-sphmap/progressive_mesh.h"
@@ -9,6 +10,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <ctime>
 
 namespace gv::sphmap {
 namespace {
@@ -32,6 +34,26 @@ void place_tetrahedron(const ProgressiveMesh& pm, std::vector<Vec3>& sphere) {
   sphere[apex] = corner[3];
   if (orientation(sphere[t[0]], sphere[t[1]], sphere[t[2]]) < 0) std::swap(sphere[t[1]], sphere[t[2]]);
 }
+
+// A stage of the map, timed for --stats in wall seconds ("seconds") and in CPU seconds of all threads
+// ("cpu_seconds"): on a loaded machine only the second says what the stage costs.
+class Phase {
+public:
+  explicit Phase(const std::string& name) : name_(name), wall_(name), cpu_(std::clock()) {}
+  ~Phase() { stop(); }
+  void stop() {
+    if (cpu_ < 0) return;
+    wall_.stop();
+    auto& slot = stats()["cpu_seconds"][name_];
+    slot = (slot.is_number() ? slot.get<double>() : 0.0) + double(std::clock() - cpu_) / CLOCKS_PER_SEC;
+    cpu_ = -1;
+  }
+
+private:
+  std::string name_;
+  Timer wall_;
+  std::clock_t cpu_;
+};
 
 class Refinement {
 public:
@@ -126,7 +148,10 @@ std::string topology_problem(const MeshTopology& topology) {
 }
 
 std::vector<Vec3> spherical_map(const Mesh& mesh, const SphmapOptions& options) {
+  Phase simplify("simplify");
   ProgressiveMesh pm = simplify_to_tetrahedron(mesh);
+  simplify.stop();
+  Phase refine("refine");
   Refinement refinement(mesh, pm);
   std::vector<Vec3> points(mesh.n_vertices());
   for (auto v : mesh.vertices()) points[v.idx()] = mesh.point(v);
@@ -146,7 +171,13 @@ std::vector<Vec3> spherical_map(const Mesh& mesh, const SphmapOptions& options) 
   }
   std::vector<Triangle> faces = refinement.faces();
   check_faces(mesh, faces);
-  optimise_stretch(faces, points, area, refinement.sphere(), StretchOptions{options.final_sweeps, options.epsilon});
+  refine.stop();
+  Phase final_stretch("final_stretch");
+  int sweeps = optimise_stretch(faces, points, area, refinement.sphere(),
+                                StretchOptions{options.final_sweeps, options.epsilon});
+  final_stretch.stop();
+  stats()["final_stretch_sweeps"] = sweeps;
+  Phase density("density");
   optimise_density(faces, refinement.sphere(), DensityOptions{options.density_sweeps, options.epsilon});
   return std::move(refinement.sphere());
 }
