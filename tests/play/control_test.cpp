@@ -1,5 +1,6 @@
 // gv-play's control without OpenGL: where a graph starts, that clips are left only at allowed frames,
 // the route through transitions, root motion continuing across switches, turns, and the script parser.
+#include "tools/gv-play/content.h"
 #include "tools/gv-play/control.h"
 #include "tools/gv-play/view.h"
 
@@ -7,6 +8,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -182,6 +184,30 @@ TEST(CameraView, ProjectsLikeTheCamera) {
     EXPECT_GT(clip.w(), 0);
     EXPECT_LT(std::abs(clip.z() / clip.w()), 1);
   }
+}
+
+// The vertex shader's decoding of pack_normal (renderer.cpp), written out here as the format's check.
+Eigen::Vector3f unpack_normal(std::uint16_t code) {
+  Eigen::Vector2f e(static_cast<float>(code & 255) / 127.5f - 1, static_cast<float>(code >> 8) / 127.5f - 1);
+  Eigen::Vector3f n(e.x(), e.y(), 1 - std::abs(e.x()) - std::abs(e.y()));
+  float fold = std::max(-n.z(), 0.0f);
+  n.x() += n.x() >= 0 ? -fold : fold;
+  n.y() += n.y() >= 0 ? -fold : fold;
+  return n.normalized();
+}
+
+TEST(PackNormal, RoundTripsWithinAFewDegreesEverywhere) {
+  double worst = 0;
+  for (int i = 0; i < 2000; ++i) {
+    // A spiral over the whole sphere, both poles and the folded lower half included.
+    double z = 1 - 2 * (i + 0.5) / 2000, phi = i * 2.399963;
+    Eigen::Vector3f n(static_cast<float>(std::sqrt(1 - z * z) * std::cos(phi)),
+                      static_cast<float>(std::sqrt(1 - z * z) * std::sin(phi)), static_cast<float>(z));
+    worst = std::max(worst, static_cast<double>(std::acos(std::clamp(unpack_normal(gv::pack_normal(n)).dot(n), -1.0f, 1.0f))));
+  }
+  EXPECT_LT(worst * 180 / std::numbers::pi, 1.0);
+  for (const Eigen::Vector3f& axis : {Eigen::Vector3f(0, 0, 1), Eigen::Vector3f(0, 0, -1), Eigen::Vector3f(1, 0, 0)})
+    EXPECT_LT((unpack_normal(gv::pack_normal(axis)) - axis).norm(), 0.02) << axis.transpose();
 }
 
 } // namespace

@@ -1,6 +1,7 @@
 // gv-play's renderer on a real OpenGL 3.3 context (Mesa's llvmpipe under Xvfb in CI): an exact sphere
 // written as a geometry video, loaded the player's way and drawn through a known camera, must cover the
-// pixels whose rays meet the analytic sphere (IoU ≥ 0.99 at full size), at every level of detail.
+// pixels whose rays meet the analytic sphere (IoU ≥ 0.99 at full size), at every level of detail, and
+// show its near side (back faces are culled by the clip's own orientation, also for an inside-out one).
 #include "tools/gv-play/content.h"
 #include "tools/gv-play/renderer.h"
 #include "tools/gv-play/view.h"
@@ -12,6 +13,7 @@
 #include <GLFW/glfw3.h>
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 
@@ -20,18 +22,28 @@ namespace {
 const Eigen::Vector3d centre(0.3, -0.2, 1.0);
 const double radius = 0.5;
 
-std::string sphere_video(int N) {
-  auto path = std::filesystem::temp_directory_path() / ("gv-play-sphere-" + std::to_string(N) + ".avi");
+const Eigen::Vector3d eye(2.6, -1.9, 1.6);
+
+// The sphere coloured red on the half that faces the test camera and blue on the far half; `inside_out`
+// mirrors the parameterization (x → −x), so that its triangles run clockwise seen from outside.
+std::string sphere_video(int N, bool inside_out = false) {
+  auto path = std::filesystem::temp_directory_path() /
+              ("gv-play-sphere-" + std::to_string(N) + (inside_out ? "-mirrored" : "") + ".avi");
   gv::GeometryImage g;
   g.size = N;
-  for (int i = 0; i < N * N; ++i)
-    g.position.push_back((centre + radius * gv::octahedral_direction(i / N, i % N, N)).cast<float>());
+  for (int i = 0; i < N * N; ++i) {
+    Eigen::Vector3d d = gv::octahedral_direction(i / N, i % N, N);
+    if (inside_out) d.x() = -d.x();
+    g.position.push_back((centre + radius * d).cast<float>());
+    bool near = d.dot(eye - centre) > 0;
+    g.colour.push_back(near ? Eigen::Vector3f(1, 0, 0) : Eigen::Vector3f(0, 0, 1));
+  }
   gv::GeometryVideoHeader h = gv::geometry_video_quantisation(centre.array() - radius, centre.array() + radius,
                                                               false, path.string());
   h.size = N;
   h.level = g.level();
   h.frames = 1;
-  h.colour = false;
+  h.colour = true;
   gv::GeometryVideoWriter writer(path.string(), h);
   writer.add(g, "sphere");
   writer.finish();
@@ -44,7 +56,7 @@ gv::Camera test_camera() {
   c.width = 400;
   c.height = 300;
   c.K << 520, 0, 211.3, 0, 515, 143.8, 0, 0, 1;
-  Eigen::Vector3d eye(2.6, -1.9, 1.6), forward = (centre + Eigen::Vector3d(0.05, 0.02, -0.03) - eye).normalized();
+  Eigen::Vector3d forward = (centre + Eigen::Vector3d(0.05, 0.02, -0.03) - eye).normalized();
   Eigen::Vector3d right = forward.cross(Eigen::Vector3d::UnitZ()).normalized(), down = forward.cross(right);
   c.R.row(0) = right;
   c.R.row(1) = down;
@@ -62,7 +74,7 @@ double silhouette_iou(const gv::Camera& c, const std::vector<std::uint8_t>& rgb)
       Eigen::Vector3d to_centre = centre - eye;
       bool analytic = (to_centre - to_centre.dot(d) * d).norm() < radius;
       const std::uint8_t* p = &rgb[(static_cast<std::size_t>(v) * c.width + u) * 3];
-      // The background is (41, 43, 48); the unlit grey sphere is far from it.
+      // The background is (41, 43, 48); the lit sphere, red or blue, is far from it.
       bool drawn = std::abs(p[0] - 41) + std::abs(p[1] - 43) + std::abs(p[2] - 48) > 6;
       both += analytic && drawn;
       either += analytic || drawn;
@@ -88,7 +100,28 @@ TEST(Renderer, SphereSilhouetteMatchesTheAnalyticOne) {
     std::printf("lod %d (%d²): IoU %.5f\n", lod, renderer.level_sizes()[lod], iou);
     EXPECT_GE(iou, least[lod]) << "at level " << lod;
   }
-  EXPECT_EQ(renderer.texture_bytes(), 257u * 257 * 9 + 3 * (2 * 256 * 256 + 2 * 128 * 128 + 2 * 64 * 64) * 4);
+  // Positions with normals (4 × 16 bits) and colour (3 × 8) per texel; 32-bit indices for 257², 16-bit below.
+  EXPECT_EQ(renderer.texture_bytes(), 257u * 257 * 11 + 3 * 2 * 256 * 256 * 4 + 3 * (2 * 128 * 128 + 2 * 64 * 64) * 2);
+}
+
+TEST(Renderer, ShowsTheNearSideWhateverTheClipsOrientation) {
+  gv::Camera c = test_camera();
+  for (bool inside_out : {false, true}) {
+    gv::PlayContent content = gv::load_content(sphere_video(65, inside_out));
+    EXPECT_EQ(content.segments[0].counter_clockwise, !inside_out);
+    gv::Renderer renderer(content, c.width, c.height);
+    gv::ViewMatrices v = gv::camera_view(c, 0.05, 100);
+    gv::Frame f;
+    f.view = v.view;
+    f.projection = v.projection;
+    f.floor = false;
+    renderer.draw(f);
+    std::vector<std::uint8_t> rgb = renderer.read_rgb();
+    Eigen::Vector2d at = c.project(centre);
+    const std::uint8_t* p = &rgb[(static_cast<std::size_t>(std::lround(at.y())) * c.width + std::lround(at.x())) * 3];
+    EXPECT_GT(p[0], 100) << (inside_out ? "inside-out" : "outward") << " sphere";
+    EXPECT_LT(p[2], 40) << (inside_out ? "inside-out" : "outward") << " sphere";
+  }
 }
 
 } // namespace

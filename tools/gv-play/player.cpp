@@ -16,6 +16,8 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include <sys/resource.h>
+
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -178,6 +180,14 @@ void on_scroll(GLFWwindow* window, double, double dy) {
   in.orbit.distance = std::clamp(in.orbit.distance * std::pow(0.9, dy), 0.5, 50.0);
 }
 
+// Seconds of CPU time this process has used, every thread (llvmpipe's rasteriser threads too): on a
+// loaded machine a steadier measure of the work per frame than the wall clock.
+double cpu_seconds() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return static_cast<double>(u.ru_utime.tv_sec + u.ru_stime.tv_sec) + 1e-6 * (u.ru_utime.tv_usec + u.ru_stime.tv_usec);
+}
+
 struct Window {
   GLFWwindow* handle = nullptr;
   ~Window() {
@@ -293,6 +303,7 @@ int play(const PlayOptions& o) {
 
   double fps = 0, graph_clock = 0;
   auto last = std::chrono::steady_clock::now(), bench_start = last;
+  double cpu_start = cpu_seconds();
   int counted = 0;
   auto fps_start = last;
   for (int index = 0; headless ? index < frames : !input.quit && !glfwWindowShouldClose(window.handle); ++index) {
@@ -378,13 +389,14 @@ int play(const PlayOptions& o) {
   }
   glFinish();
   double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - bench_start).count();
+  double cpu = cpu_seconds() - cpu_start;
   if (recorder) recorder->finish();
   trace.finish();
   if (o.bench > 0) {
-    stats()["bench"] = {{"frames", o.bench}, {"seconds", seconds}, {"fps", o.bench / seconds},
+    stats()["bench"] = {{"frames", o.bench}, {"seconds", seconds}, {"fps", o.bench / seconds}, {"cpu_seconds", cpu},
                         {"width", width}, {"height", height}, {"size", content.size}};
-    std::printf("frames %d\nseconds %.3f\nfps %.1f\nload_seconds %.3f\nupload_seconds %.3f\ntexture_mib %.1f\n",
-                o.bench, seconds, o.bench / seconds, load_seconds, upload_seconds,
+    std::printf("frames %d\nseconds %.3f\nfps %.1f\ncpu_ms_per_frame %.2f\nload_seconds %.3f\nupload_seconds %.3f\ntexture_mib %.1f\n",
+                o.bench, seconds, o.bench / seconds, 1000 * cpu / o.bench, load_seconds, upload_seconds,
                 static_cast<double>(renderer.texture_bytes()) / (1 << 20));
   }
   return 0;

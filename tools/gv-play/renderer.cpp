@@ -13,7 +13,7 @@ namespace gv {
 
 namespace {
 
-const char* character_vertex = R"(#version 330 core
+const char* character_vertex = R"(
 uniform usampler2DArray geometry;
 uniform sampler2DArray colour;
 uniform int N;
@@ -27,36 +27,32 @@ out vec3 v_world;
 out vec3 v_normal;
 out vec3 v_colour;
 
-// The pixel a neighbour outside the image stands for: a half-turn about the crossed edge's midpoint
-// (libshared/octahedral.h).
-ivec2 wrap(ivec2 p) {
-  int last = N - 1;
-  int r = p.x, c = p.y;
-  if (r < 0) { r = -r; c = last - c; } else if (r > last) { r = 2 * last - r; c = last - c; }
-  if (c < 0) { c = -c; r = last - r; } else if (c > last) { c = 2 * last - c; r = last - r; }
-  return ivec2(r, c);
-}
-
-vec3 position(ivec2 rc) {
-  uvec3 q = texelFetch(geometry, ivec3(rc.y, rc.x, layer), 0).rgb;
-  return origin + vec3(q) * qstep;
+// pack_normal's octahedral encoding (content.h).
+vec3 unpack_normal(uint code) {
+  vec2 e = vec2(float(code & 255u), float(code >> 8u)) / 127.5 - 1.0;
+  vec3 n = vec3(e, 1.0 - abs(e.x) - abs(e.y));
+  float fold = max(-n.z, 0.0);
+  n.xy += vec2(n.x >= 0.0 ? -fold : fold, n.y >= 0.0 ? -fold : fold);
+  return n;
 }
 
 void main() {
-  ivec2 rc = ivec2(gl_VertexID / N, gl_VertexID % N);
-  vec3 p = position(rc);
-  // Central differences at this level's spacing, so a coarse level shades like its own mesh.
-  vec3 du = position(wrap(rc + ivec2(0, stride))) - position(wrap(rc - ivec2(0, stride)));
-  vec3 dv = position(wrap(rc + ivec2(stride, 0))) - position(wrap(rc - ivec2(stride, 0)));
+  // A level's vertex i is pixel (row, col)·stride of the full image; its normal is the full image's,
+  // so that a coarse level keeps the fine level's shading.
+  int n = (N - 1) / stride + 1;
+  ivec2 rc = ivec2(gl_VertexID / n, gl_VertexID % n) * stride;
+  uvec4 q = texelFetch(geometry, ivec3(rc.y, rc.x, layer), 0);
+  vec3 p = origin + vec3(q.xyz) * qstep;
+  vec3 normal = unpack_normal(q.w);
   vec4 world = model * vec4(p, 1.0);
   v_world = world.xyz;
-  v_normal = mat3(model) * cross(du, dv);
+  v_normal = mat3(model) * normal;
   v_colour = texelFetch(colour, ivec3(rc.y, rc.x, layer), 0).rgb;
   gl_Position = view_projection * world;
 }
 )";
 
-const char* character_fragment = R"(#version 330 core
+const char* character_fragment = R"(
 uniform vec3 eye;
 uniform bool has_colour;
 in vec3 v_world;
@@ -66,7 +62,7 @@ out vec4 out_colour;
 void main() {
   vec3 n = normalize(v_normal);
   vec3 to_eye = normalize(eye - v_world);
-  // Whatever the surface's orientation, the side seen is the one lit.
+  // An inside-out clip's normals point inwards: the side seen is the one lit.
   if (dot(n, to_eye) < 0.0) n = -n;
   vec3 light = normalize(vec3(0.4, -0.5, 1.0));
   vec3 albedo = has_colour ? v_colour : vec3(0.7);
@@ -76,7 +72,7 @@ void main() {
 }
 )";
 
-const char* floor_vertex = R"(#version 330 core
+const char* floor_vertex = R"(
 uniform mat4 view_projection;
 uniform vec2 centre;
 uniform float extent;
@@ -88,30 +84,32 @@ void main() {
 }
 )";
 
-const char* floor_fragment = R"(#version 330 core
+const char* floor_fragment = R"(
 uniform vec2 root;
 uniform float shadow_radius;
 uniform vec2 centre;
 uniform float extent;
 in vec2 v_floor;
 out vec4 out_colour;
-float grid(vec2 p, float spacing) {
-  vec2 g = abs(fract(p / spacing - 0.5) - 0.5) / fwidth(p / spacing);
-  return 1.0 - min(min(g.x, g.y), 1.0);
-}
 void main() {
-  vec3 c = vec3(0.42, 0.44, 0.46);
-  c = mix(c, vec3(0.30, 0.32, 0.34), grid(v_floor, 0.25) * 0.5);
-  c = mix(c, vec3(0.18, 0.19, 0.20), grid(v_floor, 1.0));
-  // The contact shadow: a dark blurred disc under the root, so that direction and speed read.
-  float d = length(v_floor - root) / shadow_radius;
-  c *= 1.0 - 0.6 * exp(-2.0 * d * d);
-  float fade = smoothstep(extent, 0.4 * extent, length(v_floor - centre));
+  // Both grids' lines from one derivative: the 0.25 m grid's is four times the 1 m grid's.
+  vec2 width = fwidth(v_floor);
+  vec2 coarse = abs(fract(v_floor - 0.5) - 0.5) / width;
+  vec2 fine = abs(fract(4.0 * v_floor - 0.5) - 0.5) / (4.0 * width);
+  vec3 c = mix(vec3(0.42, 0.44, 0.46), vec3(0.30, 0.32, 0.34), 0.5 - 0.5 * min(min(fine.x, fine.y), 1.0));
+  c = mix(c, vec3(0.18, 0.19, 0.20), 1.0 - min(min(coarse.x, coarse.y), 1.0));
+  // The contact shadow, a blurred disc under the root, with (1 − d²/2)⁴ for exp(−2d²).
+  vec2 r = (v_floor - root) / shadow_radius;
+  float disc = max(1.0 - 0.5 * dot(r, r), 0.0);
+  disc *= disc;
+  c *= 1.0 - 0.6 * disc * disc;
+  vec2 q = (v_floor - centre) / extent;
+  float fade = clamp((1.0 - dot(q, q)) * 1.2, 0.0, 1.0);
   out_colour = vec4(mix(vec3(0.16, 0.17, 0.19), c, fade), 1.0);
 }
 )";
 
-const char* text_vertex = R"(#version 330 core
+const char* text_vertex = R"(
 uniform vec4 rect;
 out vec2 v_uv;
 void main() {
@@ -121,7 +119,7 @@ void main() {
 }
 )";
 
-const char* text_fragment = R"(#version 330 core
+const char* text_fragment = R"(
 uniform sampler2D text;
 in vec2 v_uv;
 out vec4 out_colour;
@@ -165,13 +163,19 @@ struct Renderer::Gl {
   GLuint empty_vao = 0;
   std::vector<GLuint> level_vao, level_indices;
   std::vector<GLsizei> level_count;
+  std::vector<GLenum> level_type;
   std::vector<GLuint> geometry, colour; // one array texture each per segment
   GLuint text_texture = 0;
   std::string text_shown;
   int text_width = 0, text_height = 0;
   const PlayContent* content = nullptr;
-
-  GLint at(GLuint p, const char* name) const { return glGetUniformLocation(p, name); }
+  struct {
+    GLint view_projection, model, N, layer, stride, origin, qstep, eye, has_colour;
+  } at_character{};
+  struct {
+    GLint view_projection, centre, extent, root, shadow_radius;
+  } at_floor{};
+  GLint at_text_rect = 0;
 };
 
 Renderer::Renderer(const PlayContent& content, int width, int height)
@@ -193,25 +197,50 @@ Renderer::Renderer(const PlayContent& content, int width, int height)
   if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
     throw Error("", "OpenGL: no " + std::to_string(width) + "×" + std::to_string(height) + " framebuffer");
 
-  g.character = program(character_vertex, character_fragment);
-  g.floor = program(floor_vertex, floor_fragment);
-  g.text = program(text_vertex, text_fragment);
+  std::string version = "#version 330 core\n";
+  g.character = program((version + character_vertex).c_str(), (version + character_fragment).c_str());
+  g.floor = program((version + floor_vertex).c_str(), (version + floor_fragment).c_str());
+  g.text = program((version + text_vertex).c_str(), (version + text_fragment).c_str());
+  auto at = [](GLuint p, const char* name) { return glGetUniformLocation(p, name); };
+  g.at_character = {at(g.character, "view_projection"), at(g.character, "model"), at(g.character, "N"),
+                    at(g.character, "layer"), at(g.character, "stride"), at(g.character, "origin"),
+                    at(g.character, "qstep"), at(g.character, "eye"), at(g.character, "has_colour")};
+  g.at_floor = {at(g.floor, "view_projection"), at(g.floor, "centre"), at(g.floor, "extent"), at(g.floor, "root"),
+                at(g.floor, "shadow_radius")};
+  g.at_text_rect = at(g.text, "rect");
+  // The samplers' units never change.
+  glUseProgram(g.character);
+  glUniform1i(at(g.character, "geometry"), 0);
+  glUniform1i(at(g.character, "colour"), 1);
+  glUniform1i(g.at_character.N, N);
+  glUseProgram(g.text);
+  glUniform1i(at(g.text, "text"), 2);
+  glUseProgram(0);
   glGenVertexArrays(1, &g.empty_vao);
 
   levels_ = lod_levels(N);
-  for (std::size_t level = 0; level < levels_.size(); ++level) {
-    int n = levels_[level], stride = (N - 1) / (n - 1);
+  for (int n : levels_) {
     std::vector<GLuint> indices;
     for (const auto& t : octahedral_triangles(n))
-      for (int i : t) indices.push_back(static_cast<GLuint>((i / n) * stride * N + (i % n) * stride));
+      for (int i : t) indices.push_back(static_cast<GLuint>(i));
     GLuint vao = 0, buffer = 0;
     glGenVertexArrays(1, &vao);
     glBindVertexArray(vao);
     glGenBuffers(1, &buffer);
     glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, buffer);
-    glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(indices.size() * sizeof(GLuint)), indices.data(),
-                 GL_STATIC_DRAW);
-    texture_bytes_ += indices.size() * sizeof(GLuint);
+    // 16-bit indices where the level's vertices allow it: half the index traffic.
+    if (static_cast<long>(n) * n <= 65536) {
+      std::vector<GLushort> shorts(indices.begin(), indices.end());
+      glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(shorts.size() * sizeof(GLushort)), shorts.data(),
+                   GL_STATIC_DRAW);
+      texture_bytes_ += shorts.size() * sizeof(GLushort);
+      g.level_type.push_back(GL_UNSIGNED_SHORT);
+    } else {
+      glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(indices.size() * sizeof(GLuint)), indices.data(),
+                   GL_STATIC_DRAW);
+      texture_bytes_ += indices.size() * sizeof(GLuint);
+      g.level_type.push_back(GL_UNSIGNED_INT);
+    }
     g.level_vao.push_back(vao);
     g.level_indices.push_back(buffer);
     g.level_count.push_back(static_cast<GLsizei>(indices.size()));
@@ -224,7 +253,7 @@ Renderer::Renderer(const PlayContent& content, int width, int height)
     glGenTextures(2, textures);
     GLsizei frames = s.header.frames;
     glBindTexture(GL_TEXTURE_2D_ARRAY, textures[0]);
-    glTexImage3D(GL_TEXTURE_2D_ARRAY, 0, GL_RGB16UI, N, N, frames, 0, GL_RGB_INTEGER, GL_UNSIGNED_SHORT,
+    glTexImage3D(GL_TEXTURE_2D_ARRAY, 0, GL_RGBA16UI, N, N, frames, 0, GL_RGBA_INTEGER, GL_UNSIGNED_SHORT,
                  s.geometry.data());
     glTexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
     glTexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
@@ -266,57 +295,62 @@ void Renderer::draw(const Frame& f) {
   glClearColor(0.16f, 0.17f, 0.19f, 1.0f);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
   glEnable(GL_DEPTH_TEST);
-  glDisable(GL_CULL_FACE);
   Eigen::Matrix4f view_projection = as_float(f.projection * f.view);
   Eigen::Vector3f eye = (f.view.inverse() * Eigen::Vector4d(0, 0, 0, 1)).head<3>().cast<float>();
+  glBindVertexArray(g.empty_vao);
 
-  if (f.floor) {
+  auto floor = [&] {
+    if (!f.floor) return;
+    glDisable(GL_CULL_FACE);
     glUseProgram(g.floor);
     Eigen::Vector2f centre = f.root.head<2>().cast<float>();
     Eigen::Vector3d extent = s.bounds.sizes();
-    glUniformMatrix4fv(g.at(g.floor, "view_projection"), 1, GL_FALSE, view_projection.data());
-    glUniform2f(g.at(g.floor, "centre"), centre.x(), centre.y());
-    glUniform1f(g.at(g.floor, "extent"), 30.0f);
-    glUniform2f(g.at(g.floor, "root"), centre.x(), centre.y());
-    glUniform1f(g.at(g.floor, "shadow_radius"),
-                static_cast<float>(std::max(0.15, 0.5 * std::max(extent.x(), extent.y()))));
+    glUniformMatrix4fv(g.at_floor.view_projection, 1, GL_FALSE, view_projection.data());
+    glUniform2f(g.at_floor.centre, centre.x(), centre.y());
+    glUniform1f(g.at_floor.extent, 30.0f);
+    glUniform2f(g.at_floor.root, centre.x(), centre.y());
+    glUniform1f(g.at_floor.shadow_radius, static_cast<float>(std::max(0.15, 0.5 * std::max(extent.x(), extent.y()))));
     glBindVertexArray(g.empty_vao);
     glDrawArrays(GL_TRIANGLE_STRIP, 0, 4);
-  }
+  };
 
+  // The character first: the floor behind it then fails the depth test instead of being shaded.
   glUseProgram(g.character);
+  // A closed surface shows only its front: culling the back half before setup halves llvmpipe's
+  // triangle work.
+  glEnable(GL_CULL_FACE);
+  glFrontFace(s.counter_clockwise ? GL_CCW : GL_CW);
   int level = std::clamp(f.lod, 0, static_cast<int>(levels_.size()) - 1);
   Eigen::Matrix4f model = f.placement.matrix().cast<float>();
-  glUniformMatrix4fv(g.at(g.character, "view_projection"), 1, GL_FALSE, view_projection.data());
-  glUniformMatrix4fv(g.at(g.character, "model"), 1, GL_FALSE, model.data());
-  glUniform1i(g.at(g.character, "N"), g.content->size);
-  glUniform1i(g.at(g.character, "layer"), f.frame);
-  glUniform1i(g.at(g.character, "stride"), (g.content->size - 1) / (levels_[level] - 1));
-  glUniform3f(g.at(g.character, "origin"), static_cast<float>(s.header.origin.x()),
-              static_cast<float>(s.header.origin.y()), static_cast<float>(s.header.origin.z()));
-  glUniform3f(g.at(g.character, "qstep"), static_cast<float>(s.header.step.x()),
-              static_cast<float>(s.header.step.y()), static_cast<float>(s.header.step.z()));
-  glUniform3f(g.at(g.character, "eye"), eye.x(), eye.y(), eye.z());
-  glUniform1i(g.at(g.character, "has_colour"), s.header.colour);
-  glUniform1i(g.at(g.character, "geometry"), 0);
-  glUniform1i(g.at(g.character, "colour"), 1);
+  glUniformMatrix4fv(g.at_character.view_projection, 1, GL_FALSE, view_projection.data());
+  glUniformMatrix4fv(g.at_character.model, 1, GL_FALSE, model.data());
+  glUniform1i(g.at_character.layer, f.frame);
+  glUniform1i(g.at_character.stride, (g.content->size - 1) / (levels_[level] - 1));
+  glUniform3f(g.at_character.origin, static_cast<float>(s.header.origin.x()), static_cast<float>(s.header.origin.y()),
+              static_cast<float>(s.header.origin.z()));
+  glUniform3f(g.at_character.qstep, static_cast<float>(s.header.step.x()), static_cast<float>(s.header.step.y()),
+              static_cast<float>(s.header.step.z()));
+  glUniform3f(g.at_character.eye, eye.x(), eye.y(), eye.z());
+  glUniform1i(g.at_character.has_colour, s.header.colour);
   glActiveTexture(GL_TEXTURE0);
   glBindTexture(GL_TEXTURE_2D_ARRAY, g.geometry[f.segment]);
   glActiveTexture(GL_TEXTURE1);
   glBindTexture(GL_TEXTURE_2D_ARRAY, g.colour[f.segment]);
   glBindVertexArray(g.level_vao[level]);
-  glDrawElements(GL_TRIANGLES, g.level_count[level], GL_UNSIGNED_INT, nullptr);
+  glDrawElements(GL_TRIANGLES, g.level_count[level], g.level_type[level], nullptr);
+
+  floor();
 
   if (!f.status.empty()) {
     // The status line is drawn on the CPU (OpenCV's Hershey font) and uploaded only when it changes.
+    glActiveTexture(GL_TEXTURE2);
+    glBindTexture(GL_TEXTURE_2D, g.text_texture);
     if (f.status != g.text_shown) {
       int baseline = 0;
       cv::Size size = cv::getTextSize(f.status, cv::FONT_HERSHEY_PLAIN, 1.0, 1, &baseline);
       cv::Mat text(size.height + baseline + 8, size.width + 12, CV_8UC4, cv::Scalar(20, 20, 20, 160));
       cv::putText(text, f.status, cv::Point(6, size.height + 4), cv::FONT_HERSHEY_PLAIN, 1.0,
                   cv::Scalar(235, 235, 235, 255), 1, cv::LINE_AA);
-      glActiveTexture(GL_TEXTURE0);
-      glBindTexture(GL_TEXTURE_2D, g.text_texture);
       glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, text.cols, text.rows, 0, GL_RGBA, GL_UNSIGNED_BYTE, text.data);
       glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
       glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
@@ -325,14 +359,12 @@ void Renderer::draw(const Frame& f) {
       g.text_height = text.rows;
     }
     glDisable(GL_DEPTH_TEST);
+    glDisable(GL_CULL_FACE);
     glEnable(GL_BLEND);
     glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
     glUseProgram(g.text);
     float w = 2.0f * g.text_width / width_, h = 2.0f * g.text_height / height_;
-    glUniform4f(g.at(g.text, "rect"), -1.0f, 1.0f - h, w, h);
-    glUniform1i(g.at(g.text, "text"), 0);
-    glActiveTexture(GL_TEXTURE0);
-    glBindTexture(GL_TEXTURE_2D, g.text_texture);
+    glUniform4f(g.at_text_rect, -1.0f, 1.0f - h, w, h);
     glBindVertexArray(g.empty_vao);
     glDrawArrays(GL_TRIANGLE_STRIP, 0, 4);
     glDisable(GL_BLEND);

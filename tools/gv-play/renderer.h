@@ -1,11 +1,14 @@
 #pragma once
 // The OpenGL 3.3 renderer (needs a current context). At construction every clip's frames go into
-// texture arrays once: positions as GL_RGB16UI (the file's 16 bits, dequantised in the vertex shader
-// with the clip's origin and step), colours as GL_RGB8. One static index buffer per level of detail
-// holds the octahedral triangulation; a vertex's position is fetched by gl_VertexID and its normal from
-// the neighbouring texels across the octahedral folds, so nothing about the geometry is uploaded per
-// frame. Everything is drawn into an offscreen framebuffer of the output size, which is then read back
-// or shown.
+// texture arrays once: positions and normals as GL_RGBA16UI (the file's 16 bits, dequantised in the
+// vertex shader with the clip's origin and step, and the normal computed at load in 16 bits beside
+// them), colours as GL_RGB8. One static index buffer per level of detail holds the octahedral
+// triangulation; a vertex's position and normal come from one texel fetched by gl_VertexID, so nothing
+// about the geometry is uploaded per frame and a vertex costs one lookup. On a software renderer
+// (llvmpipe shades vertices and sets up triangles on one thread) the work per frame is that of the
+// vertices and triangles drawn: back faces are culled, and the character is drawn before the floor so
+// that the floor behind it fails the depth test unshaded. Everything is drawn into an offscreen
+// framebuffer of the output size, which is then read back or shown.
 #include "tools/gv-play/content.h"
 
 #include <Eigen/Core>
