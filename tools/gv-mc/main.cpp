@@ -5,6 +5,7 @@
 #include "libshared/error.h"
 #include "libshared/mesh_topology.h"
 #include "libshared/stats.h"
+#include "tools/gv-mc/genus_zero.h"
 #include "tools/gv-mc/surface.h"
 
 namespace {
@@ -12,6 +13,7 @@ namespace {
 struct Options {
   std::string volume, output;
   float iso = 0.5f;
+  bool keep_topology = false;
   gv::SurfaceOptions surface;
 };
 
@@ -20,6 +22,16 @@ int run(const Options& o) {
   {
     gv::Timer timer("read");
     grid = gv::grid_from_volume(gv::read_volume(o.volume));
+  }
+  auto& s = gv::stats();
+  if (!o.keep_topology) {
+    gv::Timer timer("genus0");
+    const gv::GenusZeroReport repair = gv::make_genus_zero(grid, o.iso);
+    if (repair.removed > 0 || repair.added > 0)
+      gv::note("genus 0: " + std::to_string(repair.removed) + " voxels cut from handles, " +
+               std::to_string(repair.added) + " filled in cavities");
+    s["genus0_removed_voxels"] = repair.removed;
+    s["genus0_added_voxels"] = repair.added;
   }
   gv::Mesh mesh;
   gv::SurfaceReport report;
@@ -37,7 +49,6 @@ int run(const Options& o) {
              std::to_string(report.dropped_faces) + " faces)");
   gv::MeshTopology topology = gv::mesh_topology(mesh);
   if (topology.genus != 0) gv::warn(o.volume + ": the surface has genus " + std::to_string(topology.genus));
-  auto& s = gv::stats();
   s["vertices"] = topology.vertices;
   s["faces"] = topology.faces;
   s["genus"] = topology.genus;
@@ -61,5 +72,7 @@ int main(int argc, char** argv) {
   app.add_option("--lambda", o.surface.lambda, "Taubin shrink factor")->capture_default_str()->check(CLI::Range(0.0, 1.0));
   app.add_option("--mu", o.surface.mu, "Taubin inflate factor (negative, |mu| > lambda)")->capture_default_str()
       ->check(CLI::Range(-1.0, 0.0));
+  app.add_flag("--keep-topology", o.keep_topology,
+               "Mesh the volume as it is, handles and cavities included (no genus-0 repair)");
   return cli.run(argc, argv, [&] { return run(o); });
 }

@@ -3,13 +3,11 @@
 #include "libshared/parallel_for.h"
 
 #include <algorithm>
-#include <unordered_map>
+#include <cstdint>
+#include <memory>
 
 namespace gv {
 namespace {
-
-// Corner i of a cube is at offset (i & 1, i >> 1 & 1, i >> 2 & 1).
-Eigen::Vector3i corner_offset(int i) { return {i & 1, (i >> 1) & 1, (i >> 2) & 1}; }
 
 // Edge e joins corners kEdge[e][0] and kEdge[e][1], which differ along axis kEdge[e][2].
 struct CubeEdge {
@@ -116,89 +114,178 @@ const CaseTable& case_table() {
   return table;
 }
 
+// The case table flattened for the inner loops: per case the vertices its cube owns (on the edges
+// that leave its lowest corner towards +x, +y, +z, then its loop centres) and its triangles.
+struct FlatCases {
+  std::array<std::uint8_t, 256> owned{}, centres{}, triangles{};
+  std::array<std::uint16_t, 257> first{}; // triangles of case c: slot[3·first[c] …]
+  std::vector<std::int8_t> slot;
+};
+
+const FlatCases& flat_cases() {
+  static const FlatCases flat = [] {
+    const CaseTable& table = case_table();
+    FlatCases f;
+    for (int c = 0; c < 256; ++c) {
+      const int b0 = c & 1;
+      f.centres[c] = static_cast<std::uint8_t>(table[c].centred_loops.size());
+      f.owned[c] = static_cast<std::uint8_t>((b0 != ((c >> 1) & 1)) + (b0 != ((c >> 2) & 1)) +
+                                             (b0 != ((c >> 4) & 1)) + f.centres[c]);
+      f.triangles[c] = static_cast<std::uint8_t>(table[c].triangles.size());
+      f.first[c + 1] = static_cast<std::uint16_t>(f.first[c] + f.triangles[c]);
+      for (const auto& t : table[c].triangles)
+        for (int k : t) f.slot.push_back(static_cast<std::int8_t>(k));
+    }
+    return f;
+  }();
+  return flat;
+}
+
 } // namespace
 
 TriangleSoup marching_cubes(const VoxelGrid& grid, float iso) {
   const CaseTable& table = case_table();
+  const FlatCases& flat = flat_cases();
+  // The grid with one empty voxel more on every side, which closes the surface at the grid's edge:
+  // padded voxel p = (z·sy + y)·sx + x is grid voxel (x − 1, y − 1, z − 1), and the cube whose lowest
+  // corner is p spans p … p + sxy + sx + 1. Only whether a voxel is inside is copied; values are read
+  // where an edge is crossed.
   const Eigen::Vector3i& d = grid.dims;
-  auto value = [&](int x, int y, int z) -> float {
-    if (x < 0 || y < 0 || z < 0 || x >= d.x() || y >= d.y() || z >= d.z()) return 0.0f;
-    return grid.value[grid.index(x, y, z)];
-  };
-  // Cubes span voxel centres; one cube more on every side closes the surface at the grid's edge.
-  // A vertex is named by a key: a grid edge by its lower voxel (shifted by one) and its axis (0..2), a
-  // loop's centre by its cube's lowest voxel and 3 + the loop's number.
-  const long nx = d.x() + 2, ny = d.y() + 2;
-  auto key_of = [&](const Eigen::Vector3i& v, int slot) {
-    return ((static_cast<long>(v.z() + 1) * ny + (v.y() + 1)) * nx + (v.x() + 1)) * 16 + slot;
-  };
-  auto edge_key = [&](const Eigen::Vector3i& cube, int e) {
-    return key_of(cube + corner_offset(kEdges[e].a), kEdges[e].axis);
-  };
-  // Slabs of cubes are triangulated in parallel; their triangles name vertices by edge key, and the
-  // keys are numbered afterwards in slab order, so the output does not depend on the thread count.
-  const int slabs_z = d.z() + 1;
-  std::vector<std::vector<std::array<long, 3>>> slab_triangles(slabs_z + 1);
-  parallel_for(static_cast<std::size_t>(slabs_z + 1), [&](std::size_t s) {
-    int z = static_cast<int>(s) - 1;
-    auto& out = slab_triangles[s];
-    for (int y = -1; y < d.y(); ++y)
-      for (int x = -1; x < d.x(); ++x) {
-        int c = 0;
-        for (int i = 0; i < 8; ++i) {
-          Eigen::Vector3i p = Eigen::Vector3i(x, y, z) + corner_offset(i);
-          c |= (value(p.x(), p.y(), p.z()) > iso) << i;
-        }
-        const Eigen::Vector3i cube(x, y, z);
-        for (const auto& tri : table[c].triangles) {
-          std::array<long, 3> keys;
-          for (int k = 0; k < 3; ++k)
-            keys[k] = tri[k] < 12 ? edge_key(cube, tri[k]) : key_of(cube, 3 + tri[k] - 12);
-          out.push_back(keys);
-        }
+  const long sx = d.x() + 2, sy = d.y() + 2, sz = d.z() + 2, sxy = sx * sy;
+  std::vector<std::uint8_t> inside(static_cast<std::size_t>(sxy * sz), 0);
+  // Per padded row (y, z), the first and one past the last voxel inside: most of a person's box is
+  // empty, and the cubes of a row need looking at only where one of their four rows has voxels inside
+  // (the trimming of Schroeder, Maynard & Geveci's flying edges).
+  std::vector<int> row_begin(static_cast<std::size_t>(sy * sz), 0), row_end(row_begin.size(), 0);
+  parallel_for(static_cast<std::size_t>(d.z()), [&](std::size_t z) {
+    for (int y = 0; y < d.y(); ++y) {
+      const float* row = &grid.value[grid.index(0, y, static_cast<int>(z))];
+      const long r = static_cast<long>(z + 1) * sy + y + 1;
+      std::uint8_t* out = &inside[r * sx + 1];
+      int begin = -1, end = -1;
+      for (int x = 0; x < d.x(); ++x) {
+        const bool in = row[x] > iso;
+        out[x] = in;
+        if (in) end = x + 2, begin = begin < 0 ? x + 1 : begin;
       }
-  });
-
-  auto voxel_of = [&](long key) {
-    key /= 16;
-    return Eigen::Vector3i(static_cast<int>(key % nx) - 1, static_cast<int>((key / nx) % ny) - 1,
-                           static_cast<int>(key / (nx * ny)) - 1);
-  };
-  // Where the iso value crosses a grid edge, kept 1% inside it so that no triangle collapses.
-  auto edge_position = [&](const Eigen::Vector3i& a, int axis) {
-    Eigen::Vector3i b = a;
-    b[axis] += 1;
-    float va = value(a.x(), a.y(), a.z()), vb = value(b.x(), b.y(), b.z());
-    double s = std::clamp(static_cast<double>(iso - va) / (vb - va), 0.01, 0.99);
-    return Eigen::Vector3d(grid.origin + grid.voxel * (a.cast<double>() + s * (b - a).cast<double>()));
-  };
-  auto position = [&](long key) -> Eigen::Vector3d {
-    int slot = static_cast<int>(key % 16);
-    Eigen::Vector3i a = voxel_of(key);
-    if (slot < 3) return edge_position(a, slot);
-    int c = 0;
-    for (int i = 0; i < 8; ++i) {
-      Eigen::Vector3i p = a + corner_offset(i);
-      c |= (value(p.x(), p.y(), p.z()) > iso) << i;
+      if (begin >= 0) row_begin[r] = begin, row_end[r] = end;
     }
-    Eigen::Vector3d sum = Eigen::Vector3d::Zero();
-    const auto& loop = table[c].centred_loops[slot - 3];
-    for (int e : loop) sum += edge_position(a + corner_offset(kEdges[e].a), kEdges[e].axis);
-    return sum / static_cast<double>(loop.size());
+  });
+  // The cubes of cube row (y, z) that may be crossed: [begin, end).
+  auto cube_range = [&](long y, long z, long& begin, long& end) {
+    begin = sx, end = 0;
+    for (long r : {z * sy + y, z * sy + y + 1, (z + 1) * sy + y, (z + 1) * sy + y + 1})
+      if (row_end[r] > row_begin[r]) begin = std::min<long>(begin, row_begin[r] - 1), end = std::max<long>(end, row_end[r]);
   };
+  std::array<long, 8> corner;
+  for (int i = 0; i < 8; ++i) corner[i] = (i & 1) + ((i >> 1) & 1) * sx + ((i >> 2) & 1) * sxy;
+  // Where in edge_vertex the vertex of each cube edge is, relative to 3·p.
+  std::array<long, 12> edge_slot;
+  for (int e = 0; e < 12; ++e) edge_slot[e] = 3 * corner[kEdges[e].a] + kEdges[e].axis;
+
+  // Layer z's cubes own their triangles and the vertices they own by their case, numbered in scan
+  // order. Counting first, then filling at offsets from the layers' prefix sums, makes the output the
+  // same whatever the thread count, without a map from edges to vertices.
+  std::vector<std::uint8_t> cube_case(inside.size());
+  std::vector<long> layer_vertices(static_cast<std::size_t>(sz), 0), layer_triangles(layer_vertices.size(), 0);
+  parallel_for(static_cast<std::size_t>(sz - 1), [&](std::size_t layer) {
+    const long z = static_cast<long>(layer);
+    long vertices = 0, triangles = 0;
+    for (long y = 0; y < sy - 1; ++y) {
+      long begin, end;
+      cube_range(y, z, begin, end);
+      const long row = (z * sy + y) * sx;
+      const std::uint8_t *r0 = &inside[row], *r1 = r0 + sx, *r2 = r0 + sxy, *r3 = r2 + sx;
+      // The case of a cube from the inside bits of its two columns of four corners.
+      auto column = [&](long x) { return r0[x] | r1[x] << 2 | r2[x] << 4 | r3[x] << 6; };
+      int low = begin < end ? column(begin) : 0;
+      for (long x = begin; x < end; ++x) {
+        const int high = column(x + 1), c = low | high << 1;
+        low = high;
+        cube_case[row + x] = static_cast<std::uint8_t>(c);
+        vertices += flat.owned[c];
+        triangles += flat.triangles[c];
+      }
+    }
+    layer_vertices[layer + 1] = vertices;
+    layer_triangles[layer + 1] = triangles;
+  });
+  for (std::size_t z = 1; z < layer_vertices.size(); ++z) {
+    layer_vertices[z] += layer_vertices[z - 1];
+    layer_triangles[z] += layer_triangles[z - 1];
+  }
 
   TriangleSoup soup;
-  std::unordered_map<long, int> vertex_of;
-  for (const auto& slab : slab_triangles)
-    for (const auto& keys : slab) {
-      std::array<int, 3> t;
-      for (int k = 0; k < 3; ++k) {
-        auto [it, fresh] = vertex_of.try_emplace(keys[k], static_cast<int>(soup.vertices.size()));
-        if (fresh) soup.vertices.push_back(position(keys[k]));
-        t[k] = it->second;
+  soup.vertices.resize(static_cast<std::size_t>(layer_vertices.back()));
+  soup.triangles.resize(static_cast<std::size_t>(layer_triangles.back()));
+  // Vertex numbers by padded voxel and axis (3·p + axis), then by cube for loop centres; only the
+  // entries of crossed edges and of cubes with centres are ever written or read.
+  std::unique_ptr<int[]> edge_vertex(new int[static_cast<std::size_t>(3 * sxy * sz)]);
+  std::unique_ptr<int[]> centre_vertex(new int[static_cast<std::size_t>(sxy * sz)]);
+  auto value = [&](long x, long y, long z) {
+    if (x < 1 || y < 1 || z < 1 || x > d.x() || y > d.y() || z > d.z()) return 0.0f;
+    return grid.value[grid.index(static_cast<int>(x - 1), static_cast<int>(y - 1), static_cast<int>(z - 1))];
+  };
+  // Where the iso value crosses the edge from padded voxel (x, y, z) along axis, kept 1% inside it so
+  // that no triangle collapses.
+  auto edge_position = [&](long x, long y, long z, int axis) {
+    const Eigen::Vector3d a(static_cast<double>(x), static_cast<double>(y), static_cast<double>(z));
+    const float va = value(x, y, z);
+    const float vb = value(x + (axis == 0), y + (axis == 1), z + (axis == 2));
+    const double s = std::clamp(static_cast<double>(iso - va) / (vb - va), 0.01, 0.99);
+    Eigen::Vector3d v = a - Eigen::Vector3d::Ones();
+    v[axis] += s;
+    return Eigen::Vector3d(grid.origin + grid.voxel * v);
+  };
+  parallel_for(static_cast<std::size_t>(sz - 1), [&](std::size_t layer) {
+    const long z = static_cast<long>(layer);
+    int next = static_cast<int>(layer_vertices[layer]);
+    for (long y = 0; y < sy - 1; ++y) {
+      long begin, end;
+      cube_range(y, z, begin, end);
+      const long row = (z * sy + y) * sx;
+      for (long x = begin; x < end; ++x) {
+        const int c = cube_case[row + x];
+        if (flat.owned[c] == 0) continue;
+        const long p = row + x;
+        for (int axis = 0; axis < 3; ++axis)
+          if ((c & 1) != ((c >> (1 << axis)) & 1)) {
+            soup.vertices[next] = edge_position(x, y, z, axis);
+            edge_vertex[3 * p + axis] = next++;
+          }
+        if (flat.centres[c] == 0) continue;
+        centre_vertex[p] = next;
+        for (const auto& loop : table[c].centred_loops) {
+          Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+          for (int e : loop) {
+            const int a = kEdges[e].a;
+            sum += edge_position(x + (a & 1), y + ((a >> 1) & 1), z + ((a >> 2) & 1), kEdges[e].axis);
+          }
+          soup.vertices[next++] = sum / static_cast<double>(loop.size());
+        }
       }
-      soup.triangles.push_back(t);
     }
+  });
+  parallel_for(static_cast<std::size_t>(sz - 1), [&](std::size_t layer) {
+    const long z = static_cast<long>(layer);
+    long next = layer_triangles[layer];
+    for (long y = 0; y < sy - 1; ++y) {
+      long begin, end;
+      cube_range(y, z, begin, end);
+      const long row = (z * sy + y) * sx;
+      for (long x = begin; x < end; ++x) {
+        const int c = cube_case[row + x];
+        const long p = row + x;
+        for (int t = flat.first[c]; t < flat.first[c + 1]; ++t) {
+          auto& out = soup.triangles[next++];
+          for (int k = 0; k < 3; ++k) {
+            const int s = flat.slot[3 * t + k];
+            out[k] = s < 12 ? edge_vertex[3 * p + edge_slot[s]] : centre_vertex[p] + s - 12;
+          }
+        }
+      }
+    }
+  });
   return soup;
 }
 

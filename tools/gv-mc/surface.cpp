@@ -20,16 +20,43 @@ struct Components {
   void join(int a, int b) { parent[find(a)] = find(b); }
 };
 
-// One Laplacian step with factor f on every vertex at once (Jacobi), so that the result does not depend
-// on the order or the thread count.
-void laplacian_step(std::vector<Eigen::Vector3d>& p, const std::vector<std::vector<int>>& ring, double f) {
-  std::vector<Eigen::Vector3d> next(p.size());
-  parallel_for(p.size(), [&](std::size_t v) {
-    Eigen::Vector3d mean = Eigen::Vector3d::Zero();
-    for (int u : ring[v]) mean += p[u];
-    next[v] = ring[v].empty() ? p[v] : Eigen::Vector3d(p[v] + f * (mean / ring[v].size() - p[v]));
+// The neighbours of every vertex, compressed: those of v are neighbour[first[v] .. first[v + 1]).
+// On a closed oriented surface each edge is used once in each direction, so the heads of the edges
+// leaving v are its neighbours, each once.
+struct Rings {
+  std::vector<int> first, neighbour;
+};
+
+Rings rings_of(std::size_t vertices, const std::vector<std::array<int, 3>>& faces) {
+  Rings r;
+  r.first.assign(vertices + 1, 0);
+  for (const auto& f : faces)
+    for (int k = 0; k < 3; ++k) ++r.first[f[k] + 1];
+  for (std::size_t v = 0; v < vertices; ++v) r.first[v + 1] += r.first[v];
+  r.neighbour.resize(static_cast<std::size_t>(r.first.back()));
+  std::vector<int> fill(r.first.begin(), r.first.end() - 1);
+  for (const auto& f : faces)
+    for (int k = 0; k < 3; ++k) r.neighbour[fill[f[k]]++] = f[(k + 1) % 3];
+  return r;
+}
+
+// One Laplacian step with factor f on every vertex at once (Jacobi) from p into next, so that the
+// result does not depend on the order or the thread count.
+void laplacian_step(const std::vector<Eigen::Vector3d>& p, std::vector<Eigen::Vector3d>& next, const Rings& r,
+                    double f) {
+  const std::size_t blocks = (p.size() + 4095) / 4096;
+  parallel_for(blocks, [&](std::size_t b) {
+    for (std::size_t v = b * 4096, end = std::min(p.size(), v + 4096); v < end; ++v) {
+      const int from = r.first[v], to = r.first[v + 1];
+      if (from == to) {
+        next[v] = p[v];
+        continue;
+      }
+      Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+      for (int i = from; i < to; ++i) sum += p[r.neighbour[i]];
+      next[v] = p[v] + f * (sum / (to - from) - p[v]);
+    }
   });
-  p.swap(next);
 }
 
 } // namespace
@@ -61,16 +88,11 @@ Mesh make_surface(const TriangleSoup& soup, const SurfaceOptions& options, Surfa
     report->dropped_faces = static_cast<long>(soup.triangles.size() - faces.size());
   }
 
-  std::vector<std::vector<int>> ring(points.size());
-  for (const auto& f : faces)
-    for (int k = 0; k < 3; ++k) ring[f[k]].push_back(f[(k + 1) % 3]), ring[f[(k + 1) % 3]].push_back(f[k]);
-  for (auto& r : ring) {
-    std::sort(r.begin(), r.end());
-    r.erase(std::unique(r.begin(), r.end()), r.end());
-  }
+  const Rings rings = rings_of(points.size(), faces);
+  std::vector<Eigen::Vector3d> next(points.size());
   for (int i = 0; i < options.smoothing; ++i) {
-    laplacian_step(points, ring, options.lambda);
-    laplacian_step(points, ring, options.mu);
+    laplacian_step(points, next, rings, options.lambda);
+    laplacian_step(next, points, rings, options.mu);
   }
 
   Mesh mesh;
