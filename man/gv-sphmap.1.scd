@@ -72,7 +72,10 @@ The result does not depend on *--threads*: vertices are moved colour by colour o
 *-q, --quiet*, *-v, --verbose*, *--threads* _N_, *--stats* _FILE_, *-h, --help*, *--version*
 	The options every gv tool shares. *--stats* writes the timings and the map's quality: flipped
 	faces, signed area over 4π, the spread of the sampling density (max/min and coefficient of
-	variation) and the L2 stretch (Sander et al., 1 is ideal).
+	variation), the L2 stretch (Sander et al., 1 is ideal) and the smallest spherical triangle's area;
+	with wall seconds ("seconds") and CPU seconds of all threads ("cpu_seconds") for each phase:
+	simplify, refine (the vertex splits with the stretch optimisation of each level), final_stretch
+	and density, and the number of final stretch sweeps done.
 
 # EXIT STATUS
 
