@@ -16,16 +16,21 @@ an N×N geometry image in the octahedral layout of Praun & Hoppe: one pole at th
 four corners, the equator on the inner diamond (Starck, Miller & Hilton, "Video-Based Character
 Animation", Sec. 3.3).
 
-The grid's vertices are first relaxed towards the mesh's sampling density on the sphere (the paper's
+The grid's vertices are first relaxed towards a target sampling density on the sphere (the paper's
 Eq. 3, after Zhou et al.): each iteration moves a vertex towards the mean of its neighbours weighted by
-the ratio of the mesh's density to the grid's, so that the image spends its samples where the mesh has
-its detail. Each pixel's direction is then located in the spherical mesh through a grid over the cube
+the ratio of the target density to the grid's. The relaxation runs coarse to fine: the 5×5 octahedron is
+relaxed, subdivided 1-to-4 at its edge midpoints, relaxed again, and so on up to the image's grid, so
+that samples travel across the whole sphere in a few iterations a level. Even with a uniform target this
+matters: the regular octahedral grid is about five times denser near the octahedron's vertices than at
+its faces' centres. Each pixel's direction is then located in the spherical mesh through a grid over the cube
 map of directions, and the position, normal and vertex colour are interpolated barycentrically in the
 triangle that holds it. Border pixels that stand for the same point of the sphere (G[0][k] = G[0][N-1-k]
 and likewise on each side; the four corners) are computed once and hold identical values.
 
-Size 255 is the paper's: the 257×257 grid is relaxed and resampled onto 255×255, which fits a 256×256
-texture.
+Size 255 is the paper's, which fits a 256×256 texture: the 257×257 grid is relaxed, its directions are
+carried onto the 255×255 grid (linear in the 257 grid's triangles), and that grid, an octahedral grid
+itself, is relaxed once more on its own vertices; every pixel then takes its position on the mesh itself,
+not from the 257 image.
 
 # OPTIONS
 
@@ -42,10 +47,19 @@ texture.
 	The image size: 2^k+1 from 3 to 4097, or 255. Default 257.
 
 *--relax-iterations* _K_
-	Iterations of the density-weighted Laplacian (Eq. 3). 0 keeps the regular octahedron.
+	Iterations of the density-weighted Laplacian (Eq. 3) at each level of the coarse-to-fine schedule.
+	Default 10. 0 keeps the regular octahedron.
 
 *--relax-step* _F_
-	The fraction of each Laplacian step taken, in [0, 1].
+	The fraction of each Laplacian step taken, in [0, 1]. Default 0.5.
+
+*--density-power* _P_
+	The target density D_0 is the mesh's own (Eq. 1 at its vertices, interpolated on the sphere) raised
+	to the power P, in [0, 1]: 1 is the paper's target, 0 (the default) a uniform density on the sphere.
+	An isotropic density cannot undo a map's anisotropy: where a map squeezes the surface in one
+	direction only (between the legs, under the arms), drawing samples in by density stretches the
+	grid's triangles across the gap and the image's surface leaves the mesh there. On gv-sphmap's maps,
+	which aim at a uniform density already, 0 measures best; on stretch-optimised maps 0.25 to 0.5 do.
 
 *--capture* _DIR_
 	Colour each pixel from the cameras of this capture tree (*--motion* and *--frame* name the images):

@@ -129,13 +129,45 @@ TEST(Relax, FollowsTheDensityWithoutFolds) {
   std::vector<double> density(m.sphere.size());
   for (std::size_t v = 0; v < density.size(); ++v) density[v] = m.sphere[v].x() > 0 ? 4.0 : 1.0;
   OctahedralGrid grid = octahedral_grid(17);
-  auto regular = relax_grid(grid, locator, m.faces, density, {0, 0.5});
-  auto relaxed = relax_grid(grid, locator, m.faces, density, {50, 0.5});
+  auto regular = relax_grid(grid, regular_directions(grid), locator, m.faces, density, {0, 0.5});
+  auto relaxed = relax_grid(grid, regular_directions(grid), locator, m.faces, density, {50, 0.5});
   auto count = [](const std::vector<Eigen::Vector3d>& s) {
     return std::count_if(s.begin(), s.end(), [](const Eigen::Vector3d& d) { return d.x() > 0; });
   };
   EXPECT_GT(count(relaxed), count(regular) + 10);
   for (const auto& t : grid.triangles) ASSERT_GT(relaxed[t[0]].dot(relaxed[t[1]].cross(relaxed[t[2]])), 0);
+}
+
+// Subdividing keeps the coarse vertices and the border identities (mirrored pixels are one vertex), and
+// the regular 5×5 grid subdivided up to 33 stays within a degree of the regular 33 grid.
+TEST(Relax, SubdivideSplitsEveryEdge) {
+  OctahedralGrid coarse = octahedral_grid(17), fine = octahedral_grid(33);
+  auto s = subdivide(coarse, regular_directions(coarse), fine);
+  ASSERT_EQ(static_cast<int>(s.size()), fine.vertices());
+  auto regular = regular_directions(fine);
+  for (int p = 0; p < 17 * 17; ++p) {
+    int v = fine.vertex_of[static_cast<std::size_t>(2 * (p / 17) * 33 + 2 * (p % 17))];
+    ASSERT_LT((s[v] - regular[v]).norm(), 1e-12);
+  }
+  for (int v = 0; v < fine.vertices(); ++v) ASSERT_LT((s[v] - regular[v]).norm(), 0.02) << v;
+  for (const auto& t : fine.triangles) ASSERT_GT(s[t[0]].dot(s[t[1]].cross(s[t[2]])), 0);
+}
+
+// Coarse to fine moves density across the sphere that the finest grid alone, with as many iterations,
+// moves only near the boundary of the dense half.
+TEST(Relax, CoarseToFineReachesFurther) {
+  SphericalMesh m = ellipsoid(17);
+  SphereLocator locator(m.sphere, m.faces);
+  std::vector<double> density(m.sphere.size());
+  for (std::size_t v = 0; v < density.size(); ++v) density[v] = m.sphere[v].x() > 0 ? 8.0 : 1.0;
+  OctahedralGrid grid = octahedral_grid(65);
+  auto count = [](const std::vector<Eigen::Vector3d>& s) {
+    return std::count_if(s.begin(), s.end(), [](const Eigen::Vector3d& d) { return d.x() > 0; });
+  };
+  auto fine_only = relax_grid(grid, regular_directions(grid), locator, m.faces, density, {10, 0.5});
+  auto multires = relax_coarse_to_fine(grid, locator, m.faces, density, {10, 0.5});
+  EXPECT_GT(count(multires), count(fine_only) + grid.vertices() / 20);
+  for (const auto& t : grid.triangles) ASSERT_GT(multires[t[0]].dot(multires[t[1]].cross(multires[t[2]])), 0);
 }
 
 // With the mesh's own uniform density the grid's spread of triangle areas shrinks.
@@ -152,8 +184,8 @@ TEST(Relax, EvensOutTheRegularOctahedron) {
     }
     return hi / lo;
   };
-  double before = spread(relax_grid(grid, locator, m.faces, uniform, {0, 0.5}));
-  double after = spread(relax_grid(grid, locator, m.faces, uniform, {30, 0.5}));
+  double before = spread(relax_grid(grid, regular_directions(grid), locator, m.faces, uniform, {0, 0.5}));
+  double after = spread(relax_grid(grid, regular_directions(grid), locator, m.faces, uniform, {30, 0.5}));
   EXPECT_LT(after, before);
 }
 

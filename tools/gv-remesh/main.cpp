@@ -65,9 +65,12 @@ int main(int argc, char** argv) {
   app.add_option("--size", o.remesh.size, "Image size N: 2^k+1, or 255 (sampled through the 257 grid)")
       ->capture_default_str();
   app.add_option("--relax-iterations", o.remesh.relax_iterations,
-                 "Iterations of the density-weighted Laplacian (Eq. 3) on the grid")
+                 "Iterations of the density-weighted Laplacian (Eq. 3) at each level, coarse to fine")
       ->capture_default_str()->check(CLI::Range(0, 100000));
   app.add_option("--relax-step", o.remesh.relax_step, "Fraction of the Laplacian step taken per iteration")
+      ->capture_default_str()->check(CLI::Range(0.0, 1.0));
+  app.add_option("--density-power", o.remesh.density_power,
+                 "Target density D_0 = (the mesh's density)^P: 1 the paper's, 0 uniform on the sphere")
       ->capture_default_str()->check(CLI::Range(0.0, 1.0));
   app.add_option("--capture", o.capture, "Colour each pixel from this capture tree's cameras");
   app.add_option("--motion", o.motion, "With --capture, the motion");

@@ -5,6 +5,7 @@
 
 #include <Eigen/Geometry>
 
+#include <algorithm>
 #include <cmath>
 
 namespace gv::remesh {
@@ -32,15 +33,52 @@ std::vector<double> spherical_density(const std::vector<Eigen::Vector3d>& S, con
   return density;
 }
 
-std::vector<Eigen::Vector3d> relax_grid(const OctahedralGrid& grid, const SphereLocator& locator,
-                                        const std::vector<std::array<int, 3>>& F, const std::vector<double>& density,
-                                        const RelaxOptions& options) {
-  const int V = grid.vertices();
-  std::vector<Eigen::Vector3d> s(static_cast<std::size_t>(V));
-  for (int v = 0; v < V; ++v) {
+std::vector<Eigen::Vector3d> regular_directions(const OctahedralGrid& grid) {
+  std::vector<Eigen::Vector3d> s(static_cast<std::size_t>(grid.vertices()));
+  for (int v = 0; v < grid.vertices(); ++v) {
     int p = grid.pixel[static_cast<std::size_t>(v)];
     s[static_cast<std::size_t>(v)] = octahedral_direction(p / grid.N, p % grid.N, grid.N);
   }
+  return s;
+}
+
+std::vector<Eigen::Vector3d> subdivide(const OctahedralGrid& coarse, const std::vector<Eigen::Vector3d>& directions,
+                                       const OctahedralGrid& fine) {
+  const int M = coarse.N, N = fine.N;
+  // A coarse edge from pixel (r1, c1) to (r2, c2) is split at fine pixel (r1 + r2, c1 + c2); every fine
+  // pixel is one coarse pixel (both even) or the midpoint of exactly one edge of the triangulation.
+  std::vector<Eigen::Vector3d> at_pixel(static_cast<std::size_t>(N) * N);
+  auto vertex = [&](int p) { return directions[static_cast<std::size_t>(coarse.vertex_of[static_cast<std::size_t>(p)])]; };
+  for (const auto& t : octahedral_triangles(M))
+    for (int k = 0; k < 3; ++k) {
+      int a = t[k], b = t[(k + 1) % 3];
+      int r = a / M + b / M, c = a % M + b % M;
+      at_pixel[static_cast<std::size_t>(r) * N + c] = (vertex(a) + vertex(b)).normalized();
+    }
+  for (int p = 0; p < M * M; ++p) at_pixel[static_cast<std::size_t>(2 * (p / M)) * N + 2 * (p % M)] = vertex(p);
+  std::vector<Eigen::Vector3d> out(static_cast<std::size_t>(fine.vertices()));
+  for (int v = 0; v < fine.vertices(); ++v)
+    out[static_cast<std::size_t>(v)] = at_pixel[static_cast<std::size_t>(fine.pixel[static_cast<std::size_t>(v)])];
+  return out;
+}
+
+std::vector<Eigen::Vector3d> relax_coarse_to_fine(const OctahedralGrid& grid, const SphereLocator& locator,
+                                                  const std::vector<std::array<int, 3>>& F,
+                                                  const std::vector<double>& density, const RelaxOptions& options) {
+  OctahedralGrid level = octahedral_grid(std::min(grid.N, 5));
+  auto s = relax_grid(level, regular_directions(level), locator, F, density, options);
+  while (level.N < grid.N) {
+    OctahedralGrid finer = level.N * 2 - 1 == grid.N ? grid : octahedral_grid(level.N * 2 - 1);
+    s = relax_grid(finer, subdivide(level, s, finer), locator, F, density, options);
+    level = std::move(finer);
+  }
+  return s;
+}
+
+std::vector<Eigen::Vector3d> relax_grid(const OctahedralGrid& grid, std::vector<Eigen::Vector3d> s,
+                                        const SphereLocator& locator, const std::vector<std::array<int, 3>>& F,
+                                        const std::vector<double>& density, const RelaxOptions& options) {
+  const int V = grid.vertices();
   std::vector<long> face(static_cast<std::size_t>(V), -1);
   std::vector<double> weight(static_cast<std::size_t>(V)), area(static_cast<std::size_t>(V));
   std::vector<Eigen::Vector3d> next(s.size());

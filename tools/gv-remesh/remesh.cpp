@@ -18,11 +18,12 @@ namespace {
 
 Eigen::Vector3d vec(const OpenMesh::Vec3d& p) { return {p[0], p[1], p[2]}; }
 
-// Directions of every pixel of the N×N image from the relaxed directions of the M×M grid: the same
-// grid when M = N, else bilinear in the M grid at the pixel's (u, v), which keeps border points on the
-// border.
+// Directions of every pixel of the N×N image from the relaxed directions of the M×M grid, linear in the
+// grid triangle (the file's triangulation) that holds the pixel's (u, v): the piecewise-linear map that
+// the grid stands for, which keeps border points on the border and the quadrants' diagonals where
+// they are.
 std::vector<Eigen::Vector3d> pixel_directions(const OctahedralGrid& grid, const std::vector<Eigen::Vector3d>& relaxed, int N) {
-  const int M = grid.N;
+  const int M = grid.N, half = (M - 1) / 2;
   std::vector<Eigen::Vector3d> out(static_cast<std::size_t>(N) * N);
   auto at = [&](int r, int c) -> const Eigen::Vector3d& {
     return relaxed[static_cast<std::size_t>(grid.vertex_of[static_cast<std::size_t>(r) * M + c])];
@@ -30,16 +31,18 @@ std::vector<Eigen::Vector3d> pixel_directions(const OctahedralGrid& grid, const 
   const double scale = static_cast<double>(M - 1) / (N - 1);
   for (int r = 0; r < N; ++r)
     for (int c = 0; c < N; ++c) {
-      if (M == N) {
-        out[static_cast<std::size_t>(r) * N + c] = at(r, c);
-        continue;
-      }
-      double y = r * scale, x = c * scale;
-      int r0 = std::min(static_cast<int>(y), M - 2), c0 = std::min(static_cast<int>(x), M - 2);
-      double fy = y - r0, fx = x - c0;
-      Eigen::Vector3d d = (1 - fy) * ((1 - fx) * at(r0, c0) + fx * at(r0, c0 + 1)) +
-                          fy * ((1 - fx) * at(r0 + 1, c0) + fx * at(r0 + 1, c0 + 1));
-      out[static_cast<std::size_t>(r) * N + c] = d.normalized();
+      const double y = r * scale, x = c * scale;
+      const int r0 = std::min(static_cast<int>(y), M - 2), c0 = std::min(static_cast<int>(x), M - 2);
+      const double fy = y - r0, fx = x - c0;
+      const Eigen::Vector3d &a = at(r0, c0), &b = at(r0, c0 + 1), &d = at(r0 + 1, c0), &e = at(r0 + 1, c0 + 1);
+      Eigen::Vector3d p;
+      if ((r0 >= half) == (c0 >= half)) // cell split along b–d (octahedral_triangles)
+        p = fx + fy <= 1 ? Eigen::Vector3d(a + fx * (b - a) + fy * (d - a))
+                         : Eigen::Vector3d(e + (1 - fx) * (d - e) + (1 - fy) * (b - e));
+      else // split along a–e
+        p = fx >= fy ? Eigen::Vector3d(a + (fx - fy) * (b - a) + fy * (e - a))
+                     : Eigen::Vector3d(a + fx * (e - a) + (fy - fx) * (d - a));
+      out[static_cast<std::size_t>(r) * N + c] = p.normalized();
     }
   return out;
 }
@@ -100,15 +103,28 @@ GeometryImage remesh(const SphericalMesh& mesh, const RemeshOptions& options) {
   SphereLocator locator(mesh.sphere, mesh.faces);
   index_timer.stop();
 
-  std::vector<Eigen::Vector3d> direction;
+  std::vector<Eigen::Vector3d> direction(static_cast<std::size_t>(N) * N);
   if (options.relax_iterations > 0) {
     Timer timer("relax");
-    OctahedralGrid grid = octahedral_grid(N == 255 ? 257 : N);
+    const RelaxOptions relax{options.relax_iterations, options.relax_step};
     std::vector<double> density = spherical_density(mesh.sphere, mesh.faces);
-    auto relaxed = relax_grid(grid, locator, mesh.faces, density, {options.relax_iterations, options.relax_step});
-    direction = pixel_directions(grid, relaxed, N);
+    for (auto& d : density) d = std::pow(d, options.density_power);
+    OctahedralGrid grid = octahedral_grid(N == 255 ? 257 : N);
+    auto relaxed = relax_coarse_to_fine(grid, locator, mesh.faces, density, relax);
+    if (N == 255) {
+      // The 255 grid is an octahedral grid too (127 cells a side per quadrant), with its own density:
+      // started from the relaxed 257 grid, it is relaxed once more on its own vertices.
+      OctahedralGrid grid255 = octahedral_grid(255);
+      auto at_pixel = pixel_directions(grid, relaxed, 255);
+      std::vector<Eigen::Vector3d> start(static_cast<std::size_t>(grid255.vertices()));
+      for (int v = 0; v < grid255.vertices(); ++v)
+        start[static_cast<std::size_t>(v)] = at_pixel[static_cast<std::size_t>(grid255.pixel[static_cast<std::size_t>(v)])];
+      relaxed = relax_grid(grid255, std::move(start), locator, mesh.faces, density, relax);
+      grid = std::move(grid255);
+    }
+    for (std::size_t i = 0; i < direction.size(); ++i)
+      direction[i] = relaxed[static_cast<std::size_t>(grid.vertex_of[i])];
   } else {
-    direction.resize(static_cast<std::size_t>(N) * N);
     for (int r = 0; r < N; ++r)
       for (int c = 0; c < N; ++c) direction[static_cast<std::size_t>(r) * N + c] = octahedral_direction(r, c, N);
   }

@@ -28,8 +28,14 @@ SphericalMesh spherical_mesh(const Mesh& mesh, const std::string& path, bool col
 
 struct RemeshOptions {
   int size = 257;            // N: 2^k + 1, or 255 (sampled through the relaxed 257² grid)
-  int relax_iterations = 0;  // Eq. 3 iterations
+  int relax_iterations = 10; // Eq. 3 iterations at each level of the coarse-to-fine schedule
   double relax_step = 0.5;   // fraction of the Laplacian applied per iteration
+  // D_0 = (the mesh's Eq. 1 density)^density_power: 1 is the paper's target, 0 a grid of uniform
+  // density on the sphere. An isotropic density cannot undo a map's anisotropy: where the map squeezes
+  // the surface in one direction only (a crotch, an armpit), drawing samples in by density stretches
+  // the grid's triangles across the gap, and the image's surface leaves the mesh there. Measured on the
+  // data meshes (gv-diff's PSNR), 0 is best on gv-sphmap's maps, 0.25–0.5 on stretch-optimised ones.
+  double density_power = 0;
 };
 
 // True for the sizes gv-remesh makes: 2^k + 1 (3 … 4097) and 255.

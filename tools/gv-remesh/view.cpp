@@ -1,0 +1,78 @@
+#include "tools/gv-remesh/view.h"
+
+#include "libshared/octahedral.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace gv::remesh {
+
+View render_view(const Camera& camera, const GeometryImage& image) {
+  const int W = camera.width, H = camera.height, N = image.size;
+  View view;
+  view.colour = cv::Mat(H, W, CV_32FC3, cv::Scalar::all(0));
+  view.covered = cv::Mat(H, W, CV_8U, cv::Scalar(0));
+  std::vector<float> depth(static_cast<std::size_t>(W) * H, std::numeric_limits<float>::infinity());
+  const std::size_t pixels = static_cast<std::size_t>(N) * N;
+  std::vector<Eigen::Vector2d> xy(pixels);
+  std::vector<double> z(pixels);
+  for (std::size_t i = 0; i < pixels; ++i) {
+    Eigen::Vector3d X = image.position[i].cast<double>();
+    z[i] = camera.to_camera(X).z();
+    if (z[i] > 0) xy[i] = camera.project(X);
+  }
+  for (const auto& t : octahedral_triangles(N)) {
+    if (z[t[0]] <= 0 || z[t[1]] <= 0 || z[t[2]] <= 0) continue;
+    const Eigen::Vector2d &a = xy[t[0]], &b = xy[t[1]], &c = xy[t[2]];
+    const double area = (b - a).x() * (c - a).y() - (b - a).y() * (c - a).x();
+    if (area == 0) continue;
+    const int x0 = std::max(0, static_cast<int>(std::ceil(std::min({a.x(), b.x(), c.x()})))),
+              x1 = std::min(W - 1, static_cast<int>(std::floor(std::max({a.x(), b.x(), c.x()})))),
+              y0 = std::max(0, static_cast<int>(std::ceil(std::min({a.y(), b.y(), c.y()})))),
+              y1 = std::min(H - 1, static_cast<int>(std::floor(std::max({a.y(), b.y(), c.y()}))));
+    for (int y = y0; y <= y1; ++y)
+      for (int x = x0; x <= x1; ++x) {
+        const Eigen::Vector2d p(x, y);
+        auto edge = [&](const Eigen::Vector2d& u, const Eigen::Vector2d& v) {
+          return ((v - u).x() * (p - u).y() - (v - u).y() * (p - u).x()) / area;
+        };
+        const double wa = edge(b, c), wb = edge(c, a), wc = edge(a, b);
+        if (wa < 0 || wb < 0 || wc < 0) continue;
+        // Screen-space weights become perspective-correct through 1/z.
+        Eigen::Vector3d w(wa / z[t[0]], wb / z[t[1]], wc / z[t[2]]);
+        const double inverse_depth = w.sum();
+        const float d = static_cast<float>(1 / inverse_depth);
+        float& buffer = depth[static_cast<std::size_t>(y) * W + x];
+        if (!(d < buffer)) continue;
+        buffer = d;
+        w /= inverse_depth;
+        Eigen::Vector3f rgb = w.cast<float>()[0] * image.colour[t[0]] + w.cast<float>()[1] * image.colour[t[1]] +
+                              w.cast<float>()[2] * image.colour[t[2]];
+        view.colour.at<cv::Vec3f>(y, x) = cv::Vec3f(rgb.x(), rgb.y(), rgb.z());
+        view.covered.at<unsigned char>(y, x) = 255;
+      }
+  }
+  return view;
+}
+
+double masked_psnr(const View& view, const cv::Mat& photo, const cv::Mat& mask) {
+  double sum = 0;
+  long count = 0;
+  for (int y = 0; y < photo.rows; ++y)
+    for (int x = 0; x < photo.cols; ++x) {
+      if (!mask.at<unsigned char>(y, x)) continue;
+      const cv::Vec3b& bgr = photo.at<cv::Vec3b>(y, x);
+      const cv::Vec3f& rgb = view.colour.at<cv::Vec3f>(y, x);
+      for (int k = 0; k < 3; ++k) {
+        double e = std::clamp(static_cast<double>(rgb[k]), 0.0, 1.0) - bgr[2 - k] / 255.0;
+        sum += e * e;
+      }
+      ++count;
+    }
+  if (count == 0) return std::numeric_limits<double>::quiet_NaN();
+  const double mse = sum / (3.0 * static_cast<double>(count));
+  return mse > 0 ? -10 * std::log10(mse) : std::numeric_limits<double>::infinity();
+}
+
+} // namespace gv::remesh
