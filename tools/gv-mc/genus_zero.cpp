@@ -252,6 +252,52 @@ GenusZeroReport make_genus_zero(VoxelGrid& grid, float iso) {
     }
   }
 
+  // A cut leaves the two ends of its bridge standing, and the ends of a ghost bridge (a thin web) are
+  // ghost surface too. Where the cut is thin, they are taken back for a few voxels from the cut while a
+  // voxel is no deeper than the cut was at its deepest, has no deeper neighbour (which would be the limb
+  // or the body the bridge joins) and is simple, so the topology stays that of a ball. A thick handle,
+  // which is more likely real, keeps its ends.
+  constexpr int kRetraction = 3, kThinCut = 6; // voxels; chamfer depth (two face steps)
+  struct Front {
+    long voxel;
+    int threshold, steps;
+  };
+  std::vector<Front> front;
+  std::vector<std::uint8_t> cut(static_cast<std::size_t>(box.count()), 0);
+  for (long p = 0; p < box.count(); ++p) cut[p] = component[p] && state[p] != kGrown;
+  for (long p = 0; p < box.count(); ++p) {
+    if (cut[p] != 1) continue;
+    // One cut: a 26-connected piece of the voxels left out, with the depth of its deepest voxel.
+    std::vector<long> piece{p};
+    cut[p] = 2;
+    int threshold = 0;
+    for (std::size_t i = 0; i < piece.size(); ++i) {
+      threshold = std::max(threshold, depth[piece[i]]);
+      for (int k = 0; k < 27; ++k)
+        if (cut[piece[i] + offset[k]] == 1) cut[piece[i] + offset[k]] = 2, piece.push_back(piece[i] + offset[k]);
+    }
+    if (threshold > kThinCut) continue;
+    for (long q : piece)
+      for (int k = 0; k < 27; ++k)
+        if (state[q + offset[k]] == kGrown) front.push_back({q + offset[k], threshold, 1});
+  }
+  for (std::size_t i = 0; i < front.size(); ++i) {
+    const Front f = front[i];
+    if (state[f.voxel] != kGrown || depth[f.voxel] > f.threshold) continue;
+    unsigned solid = 0;
+    bool deeper = false;
+    for (int k = 0; k < 27; ++k) {
+      const long q = f.voxel + offset[k];
+      solid |= static_cast<unsigned>(state[q] == kGrown) << k;
+      deeper |= state[q] == kGrown && depth[q] > f.threshold;
+    }
+    if (deeper || !is_simple_6_18(solid)) continue;
+    state[f.voxel] = kWaiting;
+    if (f.steps == kRetraction) continue;
+    for (int k = 0; k < 27; ++k)
+      if (state[f.voxel + offset[k]] == kGrown) front.push_back({f.voxel + offset[k], f.threshold, f.steps + 1});
+  }
+
   for (int z = 1; z + 1 < box.size.z(); ++z)
     for (int y = 1; y + 1 < box.size.y(); ++y)
       for (int x = 1; x + 1 < box.size.x(); ++x) {

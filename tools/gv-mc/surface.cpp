@@ -96,6 +96,7 @@ Mesh make_surface(const TriangleSoup& soup, const SurfaceOptions& options, Surfa
   }
 
   Mesh mesh;
+  mesh.reserve(points.size(), 3 * faces.size() / 2, faces.size()); // a closed surface: 3F = 2E
   std::vector<Mesh::VertexHandle> handles;
   handles.reserve(points.size());
   for (const auto& p : points) handles.push_back(mesh.add_vertex(Mesh::Point(p.x(), p.y(), p.z())));
