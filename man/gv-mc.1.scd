@@ -25,8 +25,10 @@ voxel of the component (by distance to the background), voxels are added back in
 depth, each only if it is a simple point - adding it changes neither the number of components nor of
 tunnels or cavities (Bertrand & Malandain 1994), for the connectivity that the case table implies (6 for
 the solid, 18 for the background). The fronts of the growth meet last where the solid is thinnest, so a
-handle is cut there, one or two voxels thick, which is where a ghost bridge is. Cavities inside the
-component are filled. The voxels left out are set empty and those filled set full; every other voxel,
+handle is cut there, one or two voxels thick, which is where a ghost bridge is. Where the cut is thin
+(a web at most about three voxels thick), the ends it leaves are taken back for up to three voxels,
+as long as the solid gets no deeper, since they are ghost surface too. Cavities inside the component
+are filled. The voxels left out are set empty and those filled set full; every other voxel,
 and so every volume whose largest component is already a ball, is meshed exactly as it was. *-v* says
 how many voxels were cut and filled; *--stats* records them (*genus0_removed_voxels*,
 *genus0_added_voxels*).
