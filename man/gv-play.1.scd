@@ -13,10 +13,16 @@ gv-play - play a motion graph or a geometry video in real time, from any viewpoi
 *gv-play* loads a character's motion graph with every geometry video in texture memory (or a single
 geometry video, played as free-viewpoint video) and shows it in an OpenGL 3.3 window. Each vertex's
 position is fetched from a 16-bit texture array in the vertex shader and dequantised with the clip's
-origin and step; normals come from the neighbouring texels across the octahedral folds. A floor with a
-grid and a contact shadow shows the character's direction and speed. The level of detail (257², 129²,
-65², every second texel of the level before) follows the character's size on screen unless *--lod* fixes
-it.
+origin and step; its normal, computed once at load from the full-size image, travels in 16 bits in the
+same texel, so a vertex costs one lookup. Back faces are culled (each clip's orientation is judged at
+load, so an inside-out clip shows its near side too) and the character is drawn before the floor. A
+floor with a grid and a contact shadow shows the character's direction and speed. The level of detail
+(257², 129², 65², every second texel of the level before) follows the character's size on screen unless
+*--lod* fixes it: 65² up to 128 pixels tall, 129² up to 256, 257² above.
+
+The player's world is z up with the floor at z = 0. With a rig (*--rig* or *--camera*), its *up* and
+*floor* (see *cameras.yaml*) bring a character reconstructed in the rig's frame into that world, so a
+y-up data set walks on its own floor; capture cameras still see exactly what they saw.
 
 A graph starts in its first cyclic clip. A key asks for a state; the player goes there through the
 graph's transitions, leaving a clip only at a frame the transition lists, so the motion never jumps.
@@ -54,11 +60,14 @@ drag: pan; wheel: zoom. *f*: follow the character. *c*: the rig's cameras in tur
 	ignored), so a render lines up pixel for pixel with that camera's image.
 
 *--rig* _CAMERAS.yaml_
-	The cameras that *c* cycles through (by default the rig of *--camera*).
+	The cameras that *c* cycles through (by default the rig of *--camera*), and the rig whose *up* and
+	*floor* the player uses.
 
 *--bench* _N_
-	Render _N_ frames with vsync off and print, on stdout, the frames, seconds, frames per second, load
-	and upload times and the texture memory used.
+	Render _N_ frames with vsync off and print, on stdout, the frames, seconds, frames per second, CPU
+	milliseconds per frame (every thread, the software renderer's too: steadier than the frame rate on
+	a loaded machine), load and upload times, the texture memory used and how many frames each level of
+	detail drew (*lod_frames* 257:_n_ 129:_n_ 65:_n_).
 
 *--lod* _auto_|_0_|_1_|_2_
 	The level of detail: by the character's size on screen, or fixed (0 is the full size).

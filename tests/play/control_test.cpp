@@ -186,6 +186,17 @@ TEST(CameraView, ProjectsLikeTheCamera) {
   }
 }
 
+TEST(WorldFromRig, PutsUpOnZAndTheFloorAtZero) {
+  Eigen::Isometry3d w = gv::world_from_rig(Eigen::Vector3d(0, 1, 0), 0.5);
+  EXPECT_NEAR((w.linear() * Eigen::Vector3d(0, 1, 0) - Eigen::Vector3d::UnitZ()).norm(), 0, 1e-12);
+  EXPECT_NEAR(w.linear().determinant(), 1, 1e-12);
+  for (const Eigen::Vector3d& on_floor : {Eigen::Vector3d(1, 0.5, 2), Eigen::Vector3d(-3, 0.5, 0.1)})
+    EXPECT_NEAR((w * on_floor).z(), 0, 1e-12);
+  EXPECT_NEAR((w * Eigen::Vector3d(0, 2.5, 0)).z(), 2, 1e-12);
+  EXPECT_TRUE(gv::world_from_rig(Eigen::Vector3d::UnitZ(), 0).isApprox(Eigen::Isometry3d::Identity()));
+  EXPECT_NEAR((gv::world_from_rig(-Eigen::Vector3d::UnitZ(), 0).linear() * -Eigen::Vector3d::UnitZ()).z(), 1, 1e-12);
+}
+
 // The vertex shader's decoding of pack_normal (renderer.cpp), written out here as the format's check.
 Eigen::Vector3f unpack_normal(std::uint16_t code) {
   Eigen::Vector2f e(static_cast<float>(code & 255) / 127.5f - 1, static_cast<float>(code >> 8) / 127.5f - 1);

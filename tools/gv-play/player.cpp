@@ -188,6 +188,19 @@ double cpu_seconds() {
   return static_cast<double>(u.ru_utime.tv_sec + u.ru_stime.tv_sec) + 1e-6 * (u.ru_utime.tv_usec + u.ru_stime.tv_usec);
 }
 
+// A character reconstructed in a rig's frame, in the player's z-up world: its root motion (headings
+// stay: they are about the up axis) and its bounds. The geometry itself is moved by the model matrix.
+void bring_into_world(PlayContent& content, const Eigen::Isometry3d& world) {
+  for (auto* clips : {&content.graph.clips, &content.graph.transitions})
+    for (MotionClip& c : *clips)
+      for (RootPose& r : c.root) r.position = world * r.position;
+  for (SegmentFrames& s : content.segments) {
+    Eigen::AlignedBox3d box;
+    for (int k = 0; k < 8; ++k) box.extend(world * s.bounds.corner(static_cast<Eigen::AlignedBox3d::CornerType>(k)));
+    s.bounds = box;
+  }
+}
+
 struct Window {
   GLFWwindow* handle = nullptr;
   ~Window() {
@@ -211,6 +224,9 @@ int play(const PlayOptions& o) {
   PlayContent content = load_content(o.input);
   double load_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - load_start).count();
   stats()["seconds"]["load"] = load_seconds;
+  // The rig says which way is up and where the floor is (DESIGN.md §3); without one, gv's own z up.
+  Eigen::Isometry3d world = rig ? world_from_rig(rig->up, rig->floor) : Eigen::Isometry3d::Identity();
+  bring_into_world(content, world);
   std::vector<ScriptEvent> script = parse_script(o.script, content.graph);
 
   std::vector<int> levels = lod_levels(content.size);
@@ -287,7 +303,9 @@ int play(const PlayOptions& o) {
   input.graph = &content.graph;
   input.speed = o.speed;
   input.rig_cameras = rig ? static_cast<int>(rig->cameras.size()) : 0;
-  input.camera = camera ? camera->index : -1;
+  // With both --rig and --camera, the c key cycles through --rig's cameras, starting at the named one.
+  input.camera = !camera ? -1 : o.rig.empty() ? camera->index
+                                              : rig->index(camera->rig.cameras[camera->index].name, o.rig);
   input.follow = !content.single_video;
   const Eigen::AlignedBox3d& bounds = content.segments[playback.segment()].bounds;
   input.orbit.target = playback.placement() * bounds.center();
@@ -304,6 +322,7 @@ int play(const PlayOptions& o) {
   double fps = 0, graph_clock = 0;
   auto last = std::chrono::steady_clock::now(), bench_start = last;
   double cpu_start = cpu_seconds();
+  std::vector<int> lod_frames(levels.size(), 0);
   int counted = 0;
   auto fps_start = last;
   for (int index = 0; headless ? index < frames : !input.quit && !glfwWindowShouldClose(window.handle); ++index) {
@@ -317,10 +336,11 @@ int play(const PlayOptions& o) {
     if (input.follow) input.orbit.target = centre;
     ViewMatrices view = input.camera >= 0 ? camera_view(rig->cameras[input.camera], 0.05, 200)
                                           : orbit_view(input.orbit, width, height, 0.05, 200);
+    if (input.camera >= 0) view.view = view.view * world.inverse().matrix();
     Frame f;
     f.segment = playback.segment();
     f.frame = playback.frame();
-    f.placement = playback.placement();
+    f.placement = playback.placement() * world;
     f.root = playback.root().position;
     f.view = view.view;
     f.projection = view.projection;
@@ -332,6 +352,7 @@ int play(const PlayOptions& o) {
       double pixels = content.segments[f.segment].bounds.sizes().z() * view.projection(1, 1) / depth * height / 2;
       f.lod = automatic_lod(levels, pixels);
     }
+    ++lod_frames[f.lod];
     if (o.status) {
       char line[256];
       std::snprintf(line, sizeof line, "%s  frame %d/%d  %.1f fps  lod %d%s", clip.name.c_str(), playback.frame(),
@@ -398,6 +419,10 @@ int play(const PlayOptions& o) {
     std::printf("frames %d\nseconds %.3f\nfps %.1f\ncpu_ms_per_frame %.2f\nload_seconds %.3f\nupload_seconds %.3f\ntexture_mib %.1f\n",
                 o.bench, seconds, o.bench / seconds, 1000 * cpu / o.bench, load_seconds, upload_seconds,
                 static_cast<double>(renderer.texture_bytes()) / (1 << 20));
+    // How often each level was drawn: what --lod auto chose at this size.
+    std::printf("lod_frames");
+    for (std::size_t l = 0; l < levels.size(); ++l) std::printf(" %d:%d", levels[l], lod_frames[l]);
+    std::printf("\n");
   }
   return 0;
 }

@@ -33,6 +33,13 @@ ViewMatrices camera_view(const Camera& camera, double near, double far) {
   return v;
 }
 
+Eigen::Isometry3d world_from_rig(const Eigen::Vector3d& up, double floor) {
+  Eigen::Isometry3d w = Eigen::Isometry3d::Identity();
+  w.linear() = Eigen::Quaterniond::FromTwoVectors(up.normalized(), Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  w.translation() = Eigen::Vector3d(0, 0, -floor);
+  return w;
+}
+
 ViewMatrices orbit_view(const Orbit& o, int width, int height, double near, double far) {
   Eigen::Vector3d forward(-std::cos(o.elevation) * std::cos(o.azimuth), -std::cos(o.elevation) * std::sin(o.azimuth),
                           -std::sin(o.elevation));

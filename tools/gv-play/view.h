@@ -1,9 +1,11 @@
 #pragma once
 // The player's cameras as OpenGL matrices, with no OpenGL: a capture camera exactly (K, R, t and image
-// size, distortion ignored), and the free orbit camera of the mouse. World: z up (DESIGN.md §3).
+// size, distortion ignored), and the free orbit camera of the mouse. The player's world is z up with
+// the floor at z = 0 (DESIGN.md §3); a rig in another frame is brought into it by world_from_rig.
 #include "libshared/camera.h"
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 
 namespace gv {
 
@@ -16,6 +18,11 @@ struct ViewMatrices {
 // projection maps pixel u (centre of column u at u) to NDC 2(u + 0.5)/w − 1 and row v (from the top) to
 // 1 − 2(v + 0.5)/h, so a render through it lines up with the camera's image pixel for pixel.
 ViewMatrices camera_view(const Camera& camera, double near, double far);
+
+// The rig's coordinates (and a character reconstructed in them) → the player's world: the shortest
+// rotation that takes `up` to +z, then the floor {X : up·X = floor} down to z = 0. The identity for a
+// rig that is z up with its floor at 0, as everything gv makes.
+Eigen::Isometry3d world_from_rig(const Eigen::Vector3d& up, double floor);
 
 struct Orbit {
   Eigen::Vector3d target{0, 0, 1};
