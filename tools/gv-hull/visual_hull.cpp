@@ -12,14 +12,38 @@ namespace gv {
 namespace {
 
 // One camera's silhouette with a summed-area table, so that "how much of this rectangle is person" costs
-// four look-ups whatever its size.
+// four look-ups whatever its size, and the camera's projection unrolled here (Camera::project's model,
+// inlined): the carving loops project tens of millions of points.
 struct View {
   const Camera* camera;
+  Eigen::Matrix3d R, K;
+  Eigen::Vector3d t;
+  Eigen::Matrix<double, 5, 1> dist;
+  bool distorted;
+  int width, height;
   cv::Mat inside; // 8-bit, 1 = person
   cv::Mat sum;    // CV_32S, (h+1)×(w+1)
 
   long count(int x0, int y0, int x1, int y1) const { // [x0, x1) × [y0, y1), inside the image
-    return sum.at<int>(y1, x1) - sum.at<int>(y0, x1) - sum.at<int>(y1, x0) + sum.at<int>(y0, x0);
+    const int* top = sum.ptr<int>(y0);
+    const int* bottom = sum.ptr<int>(y1);
+    return bottom[x1] - top[x1] - bottom[x0] + top[x0];
+  }
+  bool person(int x, int y) const { return inside.ptr<unsigned char>(y)[x] != 0; }
+
+  Eigen::Vector3d to_camera(const Eigen::Vector3d& X) const { return R * X + t; }
+  // The pixel of camera coordinates x (x.z() > 0).
+  Eigen::Vector2d pixel(const Eigen::Vector3d& x) const {
+    double u = x.x() / x.z(), v = x.y() / x.z();
+    if (distorted) {
+      const double r2 = u * u + v * v;
+      const double radial = 1 + r2 * (dist[0] + r2 * (dist[1] + r2 * dist[4]));
+      const double du = u * radial + 2 * dist[2] * u * v + dist[3] * (r2 + 2 * u * u);
+      const double dv = v * radial + dist[2] * (r2 + 2 * v * v) + 2 * dist[3] * u * v;
+      u = du, v = dv;
+    }
+    const Eigen::Vector3d p = K * Eigen::Vector3d(u, v, 1);
+    return {p.x() / p.z(), p.y() / p.z()};
   }
 };
 
@@ -28,18 +52,23 @@ struct View {
 enum class Vote { Reject, Accept, None, Mixed, NoAccept };
 
 // The bounding rectangle of the projected corners (one pixel larger, for lens curvature) contains the
-// projection of the box for the small cells it is used on.
+// projection of the box for the small cells it is used on. The corners' camera coordinates are the
+// lowest corner's plus the box's edges turned into the camera's frame.
 Vote box_vote(const View& v, const Eigen::AlignedBox3d& box, bool outside_rejects) {
-  const Camera& c = *v.camera;
+  const Eigen::Vector3d low = v.to_camera(box.min()), size = box.sizes();
+  const Eigen::Vector3d ex = v.R.col(0) * size.x(), ey = v.R.col(1) * size.y(), ez = v.R.col(2) * size.z();
   double x0 = 1e300, y0 = 1e300, x1 = -1e300, y1 = -1e300;
   int behind = 0;
   for (int i = 0; i < 8; ++i) {
-    Eigen::Vector3d corner = box.corner(static_cast<Eigen::AlignedBox3d::CornerType>(i));
-    if (c.to_camera(corner).z() <= 1e-9) {
+    Eigen::Vector3d corner = low;
+    if (i & 1) corner += ex;
+    if (i & 2) corner += ey;
+    if (i & 4) corner += ez;
+    if (corner.z() <= 1e-9) {
       ++behind;
       continue;
     }
-    Eigen::Vector2d p = c.project(corner);
+    const Eigen::Vector2d p = v.pixel(corner);
     x0 = std::min(x0, p.x()), x1 = std::max(x1, p.x());
     y0 = std::min(y0, p.y()), y1 = std::max(y1, p.y());
   }
@@ -49,7 +78,7 @@ Vote box_vote(const View& v, const Eigen::AlignedBox3d& box, bool outside_reject
   // Pixel (i, j) covers [i − 0.5, i + 0.5): the rectangle's pixels whose centres may be hit.
   int px0 = static_cast<int>(std::floor(x0 - 0.5)), px1 = static_cast<int>(std::ceil(x1 + 1.5));
   int py0 = static_cast<int>(std::floor(y0 - 0.5)), py1 = static_cast<int>(std::ceil(y1 + 1.5));
-  const int w = v.inside.cols, h = v.inside.rows;
+  const int w = v.width, h = v.height;
   if (px1 <= 0 || py1 <= 0 || px0 >= w || py0 >= h) return outside;
   bool partly_outside = px0 < 0 || py0 < 0 || px1 > w || py1 > h;
   int cx0 = std::max(px0, 0), cy0 = std::max(py0, 0), cx1 = std::min(px1, w), cy1 = std::min(py1, h);
@@ -61,37 +90,58 @@ Vote box_vote(const View& v, const Eigen::AlignedBox3d& box, bool outside_reject
 }
 
 Vote point_vote(const View& v, const Eigen::Vector3d& X, bool outside_rejects) {
-  const Camera& c = *v.camera;
   const Vote outside = outside_rejects ? Vote::Reject : Vote::None;
-  if (c.to_camera(X).z() <= 1e-9) return outside;
-  Eigen::Vector2d p = c.project(X);
-  int x = static_cast<int>(std::lround(p.x())), y = static_cast<int>(std::lround(p.y()));
-  if (x < 0 || y < 0 || x >= v.inside.cols || y >= v.inside.rows) return outside;
-  return v.inside.at<unsigned char>(y, x) ? Vote::Accept : Vote::Reject;
+  const Eigen::Vector3d x = v.to_camera(X);
+  if (x.z() <= 1e-9) return outside;
+  const Eigen::Vector2d p = v.pixel(x);
+  // The pixel whose square holds p: lround's rounding (halves away from zero), without its library call.
+  const double px = p.x(), py = p.y();
+  if (!(px > -0.5 && py > -0.5 && px < v.width - 0.5 && py < v.height - 0.5)) return outside;
+  const int ix = static_cast<int>(px), iy = static_cast<int>(py);
+  return v.person(ix + (px - ix >= 0.5), iy + (py - iy >= 0.5)) ? Vote::Accept : Vote::Reject;
 }
+
+// The order in which one worker asks the views: the view that rejected last goes first, so that the
+// points and cells a view rejects are mostly settled by one projection. Any order gives the same
+// answers; this one only saves the views that would not have changed them.
+struct ViewOrder {
+  std::vector<int> view;
+  explicit ViewOrder(std::size_t n) : view(n) {
+    for (std::size_t i = 0; i < n; ++i) view[i] = static_cast<int>(i);
+  }
+  void rejected_by(std::size_t position) {
+    std::rotate(view.begin(), view.begin() + static_cast<long>(position), view.begin() + static_cast<long>(position) + 1);
+  }
+};
 
 struct Carver {
   std::vector<View> views;
   int max_rejects = 0; // N − K
   bool outside_rejects = true;
 
-  bool keep_point(const Eigen::Vector3d& X) const {
+  bool keep_point(const Eigen::Vector3d& X, ViewOrder& order) const {
     int rejects = 0, accepts = 0;
-    for (const View& v : views) {
-      Vote vote = point_vote(v, X, outside_rejects);
-      if (vote == Vote::Reject && ++rejects > max_rejects) return false;
+    for (std::size_t i = 0; i < order.view.size(); ++i) {
+      Vote vote = point_vote(views[order.view[i]], X, outside_rejects);
+      if (vote == Vote::Reject && ++rejects > max_rejects) {
+        order.rejected_by(i);
+        return false;
+      }
       accepts += vote == Vote::Accept;
     }
     return accepts >= 2;
   }
 
   // 1: every point is kept, 0: none is, −1: it depends.
-  int classify(const Eigen::AlignedBox3d& box) const {
+  int classify(const Eigen::AlignedBox3d& box, ViewOrder& order) const {
     int rejects = 0, maybe_rejects = 0, accepts = 0, maybe_accepts = 0;
-    for (const View& v : views) {
-      switch (box_vote(v, box, outside_rejects)) {
+    for (std::size_t i = 0; i < order.view.size(); ++i) {
+      switch (box_vote(views[order.view[i]], box, outside_rejects)) {
       case Vote::Reject:
-        if (++rejects > max_rejects) return 0;
+        if (++rejects > max_rejects) {
+          order.rejected_by(i);
+          return 0;
+        }
         break;
       case Vote::Accept: ++accepts; break;
       case Vote::Mixed: ++maybe_rejects, ++maybe_accepts; break;
@@ -121,7 +171,7 @@ Carver make_carver(const Rig& rig, const std::vector<cv::Mat>& masks, int min_vi
       throw Error("", "camera " + c.name + ": mask is " + std::to_string(masks[i].cols) + "x" +
                           std::to_string(masks[i].rows) + ", the camera " + std::to_string(c.width) +
                           "x" + std::to_string(c.height));
-    View v{&c, {}, {}};
+    View v{&c, c.R, c.K, c.t, c.dist, c.has_distortion(), c.width, c.height, {}, {}};
     cv::compare(masks[i], 128, v.inside, cv::CMP_GE);
     v.inside /= 255;
     cv::integral(v.inside, v.sum, CV_32S);
@@ -134,25 +184,25 @@ constexpr int kBlock = 16; // voxels per side of the coarsest cells; a power of 
 
 // Carves the cell of `size` voxels at `first` (voxel index of its lowest corner) into `out`.
 void carve_cell(const Carver& carver, const VoxelGrid& grid, const Eigen::Vector3i& first, int size,
-                int subsamples, std::vector<float>& value) {
+                int subsamples, ViewOrder& order, std::vector<float>& value) {
   const Eigen::Vector3i last = (first + Eigen::Vector3i::Constant(size)).cwiseMin(grid.dims);
   if ((last.array() <= first.array()).any()) return;
   const double h = grid.voxel;
   Eigen::AlignedBox3d box(grid.origin + h * (first.cast<double>() - Eigen::Vector3d::Constant(0.5)),
                           grid.origin + h * (last.cast<double>() - Eigen::Vector3d::Constant(0.5)));
-  int c = carver.classify(box);
+  int c = carver.classify(box, order);
   if (c == 0) return;
   if (c == 1) {
     for (int z = first.z(); z < last.z(); ++z)
       for (int y = first.y(); y < last.y(); ++y)
-        for (int x = first.x(); x < last.x(); ++x) value[grid.index(x, y, z)] = 1;
+        std::fill_n(&value[grid.index(first.x(), y, z)], last.x() - first.x(), 1.0f);
     return;
   }
   if (size > 1) {
     int half = size / 2;
     for (int i = 0; i < 8; ++i)
       carve_cell(carver, grid, first + half * Eigen::Vector3i(i & 1, (i >> 1) & 1, (i >> 2) & 1), half,
-                 subsamples, value);
+                 subsamples, order, value);
     return;
   }
   // A surface voxel: the fraction of its s³ sample points that are kept (the centre alone when s = 1).
@@ -163,7 +213,7 @@ void carve_cell(const Carver& carver, const VoxelGrid& grid, const Eigen::Vector
       for (int i = 0; i < subsamples; ++i) {
         Eigen::Vector3d offset = (Eigen::Vector3d(i, j, k) + Eigen::Vector3d::Constant(0.5)) / subsamples -
                                  Eigen::Vector3d::Constant(0.5);
-        kept += carver.keep_point(subsamples == 1 ? centre : centre + h * offset);
+        kept += carver.keep_point(subsamples == 1 ? centre : centre + h * offset, order);
       }
   value[grid.index(first.x(), first.y(), first.z())] = static_cast<float>(kept) / (subsamples * subsamples * subsamples);
 }
@@ -185,14 +235,11 @@ VoxelGrid carve(const Carver& carver, const Eigen::AlignedBox3d& box, double vox
   parallel_for(n, [&](std::size_t b) {
     Eigen::Vector3i cell(static_cast<int>(b % blocks.x()), static_cast<int>((b / blocks.x()) % blocks.y()),
                          static_cast<int>(b / (static_cast<std::size_t>(blocks.x()) * blocks.y())));
-    carve_cell(carver, grid, kBlock * cell, kBlock, subsamples, grid.value);
+    ViewOrder order(carver.views.size());
+    carve_cell(carver, grid, kBlock * cell, kBlock, subsamples, order, grid.value);
   });
   return grid;
 }
-
-} // namespace
-
-namespace {
 
 // The bounds of the cells of a 64³ division of `region` that some point of may be kept, one cell larger.
 // Cells are kept unless the views surely reject them: conservative, so thin limbs stay in.
@@ -205,8 +252,11 @@ Eigen::AlignedBox3d kept_bounds(const Carver& carver, const Eigen::AlignedBox3d&
                                                                          static_cast<double>(i / (n * n)))));
   };
   std::vector<unsigned char> kept(static_cast<std::size_t>(n) * n * n, 0);
-  parallel_for(kept.size(), [&](std::size_t i) {
-    kept[i] = carver.classify(Eigen::AlignedBox3d(cell_min(i), cell_min(i) + h)) != 0;
+  // One row of cells per work item, so that a row shares its view order.
+  parallel_for(static_cast<std::size_t>(n) * n, [&](std::size_t r) {
+    ViewOrder order(carver.views.size());
+    for (std::size_t i = r * n; i < (r + 1) * n; ++i)
+      kept[i] = carver.classify(Eigen::AlignedBox3d(cell_min(i), cell_min(i) + h), order) != 0;
   });
   Eigen::AlignedBox3d box;
   for (std::size_t i = 0; i < kept.size(); ++i)
@@ -214,11 +264,7 @@ Eigen::AlignedBox3d kept_bounds(const Carver& carver, const Eigen::AlignedBox3d&
   return box;
 }
 
-} // namespace
-
-Eigen::AlignedBox3d silhouette_box(const Rig& rig, const std::vector<cv::Mat>& masks, int min_views,
-                                   bool outside_rejects) {
-  Carver carver = make_carver(rig, masks, min_views, outside_rejects);
+Eigen::AlignedBox3d silhouette_box(const Rig& rig, const Carver& carver) {
   Eigen::AlignedBox3d centres;
   for (const Camera& c : rig.cameras) centres.extend(c.centre());
   double side = 2 * centres.sizes().maxCoeff();
@@ -230,12 +276,18 @@ Eigen::AlignedBox3d silhouette_box(const Rig& rig, const std::vector<cv::Mat>& m
   return box.isEmpty() ? box : kept_bounds(carver, box);
 }
 
+} // namespace
+
+Eigen::AlignedBox3d silhouette_box(const Rig& rig, const std::vector<cv::Mat>& masks, int min_views,
+                                   bool outside_rejects) {
+  return silhouette_box(rig, make_carver(rig, masks, min_views, outside_rejects));
+}
+
 VoxelGrid visual_hull(const Rig& rig, const std::vector<cv::Mat>& masks, const HullOptions& options) {
   if (!(options.voxel > 0)) throw UsageError("--voxel must be positive");
   if (options.subsamples < 1 || options.subsamples > 8) throw UsageError("--subsamples must be 1..8");
   Carver carver = make_carver(rig, masks, options.min_views, options.outside_rejects);
-  Eigen::AlignedBox3d box = options.box.isEmpty() ? silhouette_box(rig, masks, options.min_views, options.outside_rejects)
-                                                : options.box;
+  Eigen::AlignedBox3d box = options.box.isEmpty() ? silhouette_box(rig, carver) : options.box;
   if (box.isEmpty()) throw Error("", "the silhouette cones do not intersect: the hull is empty");
   VoxelGrid grid = carve(carver, box, options.voxel, options.subsamples);
   if (grid.occupied() == 0) throw Error("", "the hull is empty");
