@@ -16,6 +16,7 @@
 #include "libshared/parallel_for.h"
 #include "libshared/point_mesh_distance.h"
 #include "tools/gv-hull/visual_hull.h"
+#include "tools/gv-mc/genus_zero.h"
 #include "tools/gv-mc/marching_cubes.h"
 #include "tools/gv-mc/surface.h"
 
@@ -232,6 +233,11 @@ int carve(const std::string& name, const std::string& dir, const std::string& mo
   }
   row(name + "/marching_cubes_wall", mc_wall, "s");
   row(name + "/marching_cubes_cpu", mc_cpu, "s");
+  // gv-mc's genus-0 repair of the same occupancy, which the peer does not do, timed apart.
+  gv::VoxelGrid repaired = hull;
+  Clock genus_clock;
+  gv::make_genus_zero(repaired, 0.5f);
+  genus_clock.report(name + "/genus0");
   Clock surface_clock;
   const gv::Mesh mesh = gv::make_surface(soup, gv::SurfaceOptions{});
   surface_clock.report(name + "/surface");
