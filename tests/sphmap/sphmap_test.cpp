@@ -8,6 +8,7 @@
 #include "tools/gv-sphmap/progressive_mesh.h"
 #include "tools/gv-sphmap/repair.h"
 #include "tools/gv-sphmap/sphmap.h"
+#include "tools/gv-synth/actor.h"
 
 #include <gtest/gtest.h>
 
@@ -124,6 +125,14 @@ TEST(Repair, ClosesAHole) {
   EXPECT_EQ(repair_mesh(m), "closed 1 hole");
   EXPECT_TRUE(mesh_topology(m).sphere_like());
   expect_embedding(m, spherical_map(m));
+}
+
+// gv-synth's actor, coarsely sampled (12k faces): a whole person, hands and feet the narrowest parts,
+// without the data folder.
+TEST(Sphmap, SyntheticActorIsAnEmbedding) {
+  Mesh actor = synth::make_actor(1, 0.036).rest;
+  ASSERT_TRUE(mesh_topology(actor).sphere_like());
+  expect_embedding(actor, spherical_map(actor));
 }
 
 // Every test mesh of ../shared/data/meshes, and Hoppe's reference maps beside ours for the figures.
