@@ -1,0 +1,128 @@
+// remesh_bench: gv-remesh's figures, as rows "name<TAB>value<TAB>unit" on stdout.
+//
+//   remesh_bench accuracy NAME REFERENCE SPHERE.ply SIZE ITERATIONS
+//       the geometry image of SPHERE.ply (a mesh with its "sphere" property) at SIZE with ITERATIONS of
+//       Eq. 3 per level, against the REFERENCE mesh with gv-diff's measure (symmetric RMS, PSNR over the
+//       reference's diagonal); the remeshing timed in process (wall and CPU seconds).
+//   remesh_bench colour NAME CAPTURE MOTION FRAME CAMERA SIZE
+//       a gv-synth capture's true surface of the frame (CAPTURE/truth/MOTION/FRAME.ply) mapped by
+//       gv-sphmap's stage, so that only the colour is judged: the image coloured from every camera but
+//       CAMERA, seen through CAMERA and compared with its photograph over the true mask (PSNR, peak 1);
+//       and, for scale, the same with CAMERA among the colouring cameras.
+//   remesh_bench tips SIZE [GRID_STEP]
+//       for the first frame of every gv-synth motion (actor seed 1, skin at GRID_STEP metres, default
+//       gv-synth's 0.015), the distance of each limb tip of the true surface to the image's surface, mm.
+#include "formats/capture.h"
+#include "formats/mesh.h"
+#include "tests/remesh/synth_frame.h"
+#include "tools/gv-diff/diff.h"
+#include "tools/gv-remesh/colour.h"
+#include "tools/gv-remesh/remesh.h"
+#include "tools/gv-remesh/view.h"
+
+#include <opencv2/imgcodecs.hpp>
+
+#include <sys/resource.h>
+
+#include <chrono>
+#include <cstdio>
+#include <iostream>
+#include <string>
+#include <vector>
+
+namespace {
+
+void row(const std::string& name, double value, const char* unit) {
+  std::printf("%s\t%.6g\t%s\n", name.c_str(), value, unit);
+}
+
+double cpu_seconds() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return static_cast<double>(u.ru_utime.tv_sec) + 1e-6 * static_cast<double>(u.ru_utime.tv_usec);
+}
+
+int accuracy(const std::vector<std::string>& a) {
+  const std::string& name = a[0];
+  gv::MeshContents contents;
+  gv::Mesh mesh = gv::read_mesh(a[2], &contents);
+  auto spherical = gv::remesh::spherical_mesh(mesh, a[2], false);
+  gv::remesh::RemeshOptions options;
+  options.size = std::stoi(a[3]);
+  options.relax_iterations = std::stoi(a[4]);
+  const double cpu = cpu_seconds();
+  const auto start = std::chrono::steady_clock::now();
+  gv::GeometryImage image = gv::remesh::remesh(spherical, options);
+  row(name + "_seconds", std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), "s");
+  row(name + "_cpu_seconds", cpu_seconds() - cpu, "s");
+  auto result = gv::diff_meshes(gv::read_mesh(a[1]), gv::remesh::geometry_image_mesh(image), {});
+  row(name + "_psnr", result.figures["psnr"].get<double>(), "dB");
+  row(name + "_rms_percent", result.figures["rms_percent"].get<double>(), "% of diagonal");
+  return 0;
+}
+
+int colour(const std::vector<std::string>& a) {
+  const std::string &name = a[0], &dir = a[1], &motion = a[2], &camera = a[4];
+  const int frame = std::stoi(a[3]);
+  gv::Capture capture(dir);
+  const auto& cameras = capture.rig().cameras;
+  const int left_out = capture.rig().index(camera, dir);
+  const std::string frame_name = gv::Capture::frame_name(frame);
+  gv::Mesh truth = gv::read_mesh(dir + "/truth/" + motion + "/" + frame_name + ".ply");
+  std::vector<gv::sphmap::Vec3> sphere = gv::sphmap::spherical_map(truth);
+  OpenMesh::VPropHandleT<OpenMesh::Vec3d> handle;
+  if (!truth.get_property_handle(handle, gv::kSphereProperty)) truth.add_property(handle, gv::kSphereProperty);
+  for (auto v : truth.vertices()) truth.property(handle, v) = sphere[static_cast<std::size_t>(v.idx())];
+  gv::remesh::RemeshOptions options;
+  options.size = std::stoi(a[5]);
+  gv::GeometryImage image = gv::remesh::remesh(gv::remesh::spherical_mesh(truth, dir, false), options);
+  std::vector<cv::Mat> images;
+  for (int c = 0; c < static_cast<int>(cameras.size()); ++c) images.push_back(capture.image(motion, c, frame));
+  cv::Mat mask = cv::imread(dir + "/truth/" + motion + "/mask/" + camera + "/" + frame_name + ".png", cv::IMREAD_GRAYSCALE);
+  const cv::Mat& photo = images[static_cast<std::size_t>(left_out)];
+  for (bool leave_out : {true, false}) {
+    gv::GeometryImage coloured = image;
+    gv::remesh::colour_from_cameras(coloured, cameras, images, leave_out ? left_out : -1);
+    double psnr = gv::remesh::masked_psnr(gv::remesh::render_view(cameras[static_cast<std::size_t>(left_out)], coloured), photo, mask);
+    row(name + (leave_out ? "_left_out_psnr" : "_included_psnr"), psnr, "dB");
+  }
+  return 0;
+}
+
+int tips(const std::vector<std::string>& a) {
+  gv::remesh::RemeshOptions options;
+  options.size = std::stoi(a[0]);
+  const double step = a.size() > 1 ? std::stod(a[1]) : 0.015;
+  gv::synth::Actor actor = gv::synth::make_actor(1, step);
+  auto tips = gv::remesh::testing::limb_tips(actor);
+  std::vector<double> worst(tips.size(), 0.0);
+  for (const auto& motion : gv::synth::motion_names()) {
+    gv::Mesh frame = gv::remesh::testing::mapped_frame(actor, motion);
+    gv::GeometryImage image = gv::remesh::remesh(gv::remesh::spherical_mesh(frame, motion, false), options);
+    auto d = gv::remesh::testing::tip_distances(frame, tips, image);
+    for (std::size_t t = 0; t < tips.size(); ++t) {
+      row("tip_" + motion + "_" + tips[t].name, 1000 * d[t], "mm");
+      worst[t] = std::max(worst[t], d[t]);
+    }
+  }
+  for (std::size_t t = 0; t < tips.size(); ++t) row("tip_worst_" + tips[t].name, 1000 * worst[t], "mm");
+  return 0;
+}
+
+} // namespace
+
+int main(int argc, char** argv) {
+  std::vector<std::string> args(argv + 1, argv + argc);
+  try {
+    if (args.size() == 6 && args[0] == "accuracy") return accuracy({args.begin() + 1, args.end()});
+    if (args.size() == 7 && args[0] == "colour") return colour({args.begin() + 1, args.end()});
+    if ((args.size() == 2 || args.size() == 3) && args[0] == "tips") return tips({args.begin() + 1, args.end()});
+  } catch (const std::exception& e) {
+    std::cerr << "remesh_bench: " << e.what() << "\n";
+    return 1;
+  }
+  std::cerr << "usage: remesh_bench accuracy NAME REFERENCE SPHERE.ply SIZE ITERATIONS\n"
+               "       remesh_bench colour NAME CAPTURE MOTION FRAME CAMERA SIZE\n"
+               "       remesh_bench tips SIZE [GRID_STEP]\n";
+  return 2;
+}
