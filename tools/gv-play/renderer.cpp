@@ -16,7 +16,7 @@ namespace {
 const char* character_vertex = R"(
 uniform usampler2DArray geometry;
 uniform sampler2DArray colour;
-uniform int N;
+uniform int n;
 uniform int layer;
 uniform int stride;
 uniform vec3 origin;
@@ -38,9 +38,10 @@ vec3 unpack_normal(uint code) {
 
 void main() {
   // A level's vertex i is pixel (row, col)·stride of the full image; its normal is the full image's,
-  // so that a coarse level keeps the fine level's shading.
-  int n = (N - 1) / stride + 1;
-  ivec2 rc = ivec2(gl_VertexID / n, gl_VertexID % n) * stride;
+  // so that a coarse level keeps the fine level's shading. The row comes from a float division, exact
+  // below 2²⁴ vertices: a software renderer divides integers one lane at a time.
+  int row = int((float(gl_VertexID) + 0.5) / float(n));
+  ivec2 rc = ivec2(row, gl_VertexID - row * n) * stride;
   uvec4 q = texelFetch(geometry, ivec3(rc.y, rc.x, layer), 0);
   vec3 p = origin + vec3(q.xyz) * qstep;
   vec3 normal = unpack_normal(q.w);
@@ -170,7 +171,7 @@ struct Renderer::Gl {
   int text_width = 0, text_height = 0;
   const PlayContent* content = nullptr;
   struct {
-    GLint view_projection, model, N, layer, stride, origin, qstep, eye, has_colour;
+    GLint view_projection, model, n, layer, stride, origin, qstep, eye, has_colour;
   } at_character{};
   struct {
     GLint view_projection, centre, extent, root, shadow_radius;
@@ -202,7 +203,7 @@ Renderer::Renderer(const PlayContent& content, int width, int height)
   g.floor = program((version + floor_vertex).c_str(), (version + floor_fragment).c_str());
   g.text = program((version + text_vertex).c_str(), (version + text_fragment).c_str());
   auto at = [](GLuint p, const char* name) { return glGetUniformLocation(p, name); };
-  g.at_character = {at(g.character, "view_projection"), at(g.character, "model"), at(g.character, "N"),
+  g.at_character = {at(g.character, "view_projection"), at(g.character, "model"), at(g.character, "n"),
                     at(g.character, "layer"), at(g.character, "stride"), at(g.character, "origin"),
                     at(g.character, "qstep"), at(g.character, "eye"), at(g.character, "has_colour")};
   g.at_floor = {at(g.floor, "view_projection"), at(g.floor, "centre"), at(g.floor, "extent"), at(g.floor, "root"),
@@ -212,7 +213,6 @@ Renderer::Renderer(const PlayContent& content, int width, int height)
   glUseProgram(g.character);
   glUniform1i(at(g.character, "geometry"), 0);
   glUniform1i(at(g.character, "colour"), 1);
-  glUniform1i(g.at_character.N, N);
   glUseProgram(g.text);
   glUniform1i(at(g.text, "text"), 2);
   glUseProgram(0);
@@ -325,6 +325,7 @@ void Renderer::draw(const Frame& f) {
   glUniformMatrix4fv(g.at_character.view_projection, 1, GL_FALSE, view_projection.data());
   glUniformMatrix4fv(g.at_character.model, 1, GL_FALSE, model.data());
   glUniform1i(g.at_character.layer, f.frame);
+  glUniform1i(g.at_character.n, levels_[level]);
   glUniform1i(g.at_character.stride, (g.content->size - 1) / (levels_[level] - 1));
   glUniform3f(g.at_character.origin, static_cast<float>(s.header.origin.x()), static_cast<float>(s.header.origin.y()),
               static_cast<float>(s.header.origin.z()));
