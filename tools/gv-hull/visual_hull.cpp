@@ -182,12 +182,33 @@ Carver make_carver(const Rig& rig, const std::vector<cv::Mat>& masks, int min_vi
 
 constexpr int kBlock = 16; // voxels per side of the coarsest cells; a power of two
 
+// A voxel of a cell that the views left undecided: the fraction of its s³ sample points that are kept
+// (the centre alone when s = 1). Deciding it as a box first would cost as many projections as its samples.
+void sample_voxel(const Carver& carver, const VoxelGrid& grid, const Eigen::Vector3i& voxel, int subsamples,
+                  ViewOrder& order, std::vector<float>& value) {
+  const double h = grid.voxel;
+  const Eigen::Vector3d centre = grid.origin + h * voxel.cast<double>();
+  int kept = 0;
+  for (int k = 0; k < subsamples; ++k)
+    for (int j = 0; j < subsamples; ++j)
+      for (int i = 0; i < subsamples; ++i) {
+        Eigen::Vector3d offset = (Eigen::Vector3d(i, j, k) + Eigen::Vector3d::Constant(0.5)) / subsamples -
+                                 Eigen::Vector3d::Constant(0.5);
+        kept += carver.keep_point(subsamples == 1 ? centre : centre + h * offset, order);
+      }
+  value[grid.index(voxel.x(), voxel.y(), voxel.z())] = static_cast<float>(kept) / (subsamples * subsamples * subsamples);
+}
+
 // Carves the cell of `size` voxels at `first` (voxel index of its lowest corner) into `out`.
 void carve_cell(const Carver& carver, const VoxelGrid& grid, const Eigen::Vector3i& first, int size,
                 int subsamples, ViewOrder& order, std::vector<float>& value) {
   const Eigen::Vector3i last = (first + Eigen::Vector3i::Constant(size)).cwiseMin(grid.dims);
   if ((last.array() <= first.array()).any()) return;
   const double h = grid.voxel;
+  if (size == 1) {
+    sample_voxel(carver, grid, first, subsamples, order, value);
+    return;
+  }
   Eigen::AlignedBox3d box(grid.origin + h * (first.cast<double>() - Eigen::Vector3d::Constant(0.5)),
                           grid.origin + h * (last.cast<double>() - Eigen::Vector3d::Constant(0.5)));
   int c = carver.classify(box, order);
@@ -198,24 +219,10 @@ void carve_cell(const Carver& carver, const VoxelGrid& grid, const Eigen::Vector
         std::fill_n(&value[grid.index(first.x(), y, z)], last.x() - first.x(), 1.0f);
     return;
   }
-  if (size > 1) {
-    int half = size / 2;
-    for (int i = 0; i < 8; ++i)
-      carve_cell(carver, grid, first + half * Eigen::Vector3i(i & 1, (i >> 1) & 1, (i >> 2) & 1), half,
-                 subsamples, order, value);
-    return;
-  }
-  // A surface voxel: the fraction of its s³ sample points that are kept (the centre alone when s = 1).
-  const Eigen::Vector3d centre = grid.origin + h * first.cast<double>();
-  int kept = 0;
-  for (int k = 0; k < subsamples; ++k)
-    for (int j = 0; j < subsamples; ++j)
-      for (int i = 0; i < subsamples; ++i) {
-        Eigen::Vector3d offset = (Eigen::Vector3d(i, j, k) + Eigen::Vector3d::Constant(0.5)) / subsamples -
-                                 Eigen::Vector3d::Constant(0.5);
-        kept += carver.keep_point(subsamples == 1 ? centre : centre + h * offset, order);
-      }
-  value[grid.index(first.x(), first.y(), first.z())] = static_cast<float>(kept) / (subsamples * subsamples * subsamples);
+  const int half = size / 2;
+  for (int i = 0; i < 8; ++i)
+    carve_cell(carver, grid, first + half * Eigen::Vector3i(i & 1, (i >> 1) & 1, (i >> 2) & 1), half, subsamples,
+               order, value);
 }
 
 VoxelGrid carve(const Carver& carver, const Eigen::AlignedBox3d& box, double voxel, int subsamples) {
