@@ -15,7 +15,6 @@ namespace {
 // four look-ups whatever its size, and the camera's projection unrolled here (Camera::project's model,
 // inlined): the carving loops project tens of millions of points.
 struct View {
-  const Camera* camera;
   Eigen::Matrix3d R, K;
   Eigen::Vector3d t;
   Eigen::Matrix<double, 5, 1> dist;
@@ -171,7 +170,7 @@ Carver make_carver(const Rig& rig, const std::vector<cv::Mat>& masks, int min_vi
       throw Error("", "camera " + c.name + ": mask is " + std::to_string(masks[i].cols) + "x" +
                           std::to_string(masks[i].rows) + ", the camera " + std::to_string(c.width) +
                           "x" + std::to_string(c.height));
-    View v{&c, c.R, c.K, c.t, c.dist, c.has_distortion(), c.width, c.height, {}, {}};
+    View v{c.R, c.K, c.t, c.dist, c.has_distortion(), c.width, c.height, {}, {}};
     cv::compare(masks[i], 128, v.inside, cv::CMP_GE);
     v.inside /= 255;
     cv::integral(v.inside, v.sum, CV_32S);
