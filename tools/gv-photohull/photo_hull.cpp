@@ -1,0 +1,347 @@
+#include "tools/gv-photohull/photo_hull.h"
+
+#include "libshared/error.h"
+#include "libshared/parallel_for.h"
+
+#include <Eigen/Geometry>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <string>
+
+namespace gv {
+namespace {
+
+bool occupied(float v) { return v >= 0.5f; }
+
+// Occupied voxels with a 6-neighbour that is empty or outside the grid, in index order.
+std::vector<std::size_t> surface_voxels(const VoxelGrid& grid) {
+  const Eigen::Vector3i d = grid.dims;
+  std::vector<std::vector<std::size_t>> slices(static_cast<std::size_t>(d.z()));
+  parallel_for(slices.size(), [&](std::size_t zi) {
+    const int z = static_cast<int>(zi);
+    for (int y = 0; y < d.y(); ++y)
+      for (int x = 0; x < d.x(); ++x) {
+        const std::size_t i = grid.index(x, y, z);
+        if (!occupied(grid.value[i])) continue;
+        const bool border = x == 0 || y == 0 || z == 0 || x + 1 == d.x() || y + 1 == d.y() || z + 1 == d.z();
+        if (border || !occupied(grid.value[grid.index(x - 1, y, z)]) || !occupied(grid.value[grid.index(x + 1, y, z)]) ||
+            !occupied(grid.value[grid.index(x, y - 1, z)]) || !occupied(grid.value[grid.index(x, y + 1, z)]) ||
+            !occupied(grid.value[grid.index(x, y, z - 1)]) || !occupied(grid.value[grid.index(x, y, z + 1)]))
+          slices[zi].push_back(i);
+      }
+  });
+  std::vector<std::size_t> out;
+  for (const auto& s : slices) out.insert(out.end(), s.begin(), s.end());
+  return out;
+}
+
+Eigen::Vector3d voxel_centre(const VoxelGrid& grid, std::size_t i) {
+  const auto nx = static_cast<std::size_t>(grid.dims.x()), ny = static_cast<std::size_t>(grid.dims.y());
+  return grid.centre(static_cast<int>(i % nx), static_cast<int>((i / nx) % ny), static_cast<int>(i / (nx * ny)));
+}
+
+// Outward normal of a surface voxel: minus the occupancy gradient over its 3×3×3 neighbourhood
+// (voxels outside the grid count as empty). Zero where the neighbourhood is symmetric.
+Eigen::Vector3d voxel_normal(const VoxelGrid& grid, std::size_t i) {
+  const auto nx = static_cast<std::size_t>(grid.dims.x()), ny = static_cast<std::size_t>(grid.dims.y());
+  const Eigen::Vector3i v(static_cast<int>(i % nx), static_cast<int>((i / nx) % ny), static_cast<int>(i / (nx * ny)));
+  Eigen::Vector3d g = Eigen::Vector3d::Zero();
+  for (int dz = -1; dz <= 1; ++dz)
+    for (int dy = -1; dy <= 1; ++dy)
+      for (int dx = -1; dx <= 1; ++dx) {
+        const Eigen::Vector3i u = v + Eigen::Vector3i(dx, dy, dz);
+        if ((u.array() < 0).any() || (u.array() >= grid.dims.array()).any()) continue;
+        if (occupied(grid.value[grid.index(u.x(), u.y(), u.z())])) g += Eigen::Vector3d(dx, dy, dz);
+      }
+  const double length = g.norm();
+  return length > 0 ? Eigen::Vector3d(-g / length) : Eigen::Vector3d::Zero();
+}
+
+double cross(const Eigen::Vector2d& o, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+  return (a - o).x() * (b - o).y() - (a - o).y() * (b - o).x();
+}
+
+// The convex hull of the projected cube corners, counter-clockwise in image coordinates (Andrew's
+// monotone chain); at most 6 of the 8 points.
+int convex_hull(std::array<Eigen::Vector2d, 8> p, std::array<Eigen::Vector2d, 16>& hull) {
+  std::sort(p.begin(), p.end(), [](const auto& a, const auto& b) { return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y()); });
+  int k = 0;
+  for (int i = 0; i < 8; ++i) {
+    while (k >= 2 && cross(hull[k - 2], hull[k - 1], p[i]) <= 0) --k;
+    hull[k++] = p[i];
+  }
+  for (int i = 6, lower = k + 1; i >= 0; --i) {
+    while (k >= lower && cross(hull[k - 2], hull[k - 1], p[i]) <= 0) --k;
+    hull[k++] = p[i];
+  }
+  return k - 1;
+}
+
+// Per camera, per surface voxel: the pixels inside the silhouette that name it. Integer sums, so the
+// totals are exact whatever order they are added in.
+struct Gathered {
+  std::int32_t n = 0;
+  std::array<std::int32_t, 3> sum{}; // R, G, B
+};
+
+// One camera's item buffer over the rectangle of its image that the hull can cover (found once: the
+// carving only shrinks the hull), kept between passes so that each pass only clears it.
+struct View {
+  const Camera* camera;
+  const cv::Mat* image;
+  const cv::Mat* mask;
+  int x0 = 0, y0 = 0, x1 = -1, y1 = -1; // the rectangle, inclusive; empty when x1 < x0
+  std::vector<std::int32_t> item;       // surface voxel index per pixel of the rectangle, −1 for none
+  std::vector<float> depth;             // camera-space z of that voxel's centre
+};
+
+// The pixels that the occupied voxels' cubes can cover: the projection of their bounding box's corners
+// (the whole image when one is behind the camera, where that projection says nothing).
+void place(View& view, const VoxelGrid& hull, const Eigen::Vector3i& lo, const Eigen::Vector3i& hi) {
+  const Camera& camera = *view.camera;
+  double lo_x = 0, lo_y = 0, hi_x = camera.width - 1, hi_y = camera.height - 1;
+  bool in_front = true;
+  std::vector<Eigen::Vector2d> corners;
+  for (int k = 0; k < 8; ++k) {
+    const Eigen::Vector3d corner = hull.centre(k & 1 ? hi.x() : lo.x(), k & 2 ? hi.y() : lo.y(), k & 4 ? hi.z() : lo.z()) +
+                                   hull.voxel * Eigen::Vector3d(k & 1 ? 1 : -1, k & 2 ? 1 : -1, k & 4 ? 1 : -1);
+    in_front = in_front && camera.in_front(corner);
+    if (in_front) corners.push_back(camera.project(corner));
+  }
+  if (in_front) {
+    lo_x = hi_x = corners[0].x(), lo_y = hi_y = corners[0].y();
+    for (const auto& c : corners) {
+      lo_x = std::min(lo_x, c.x()), hi_x = std::max(hi_x, c.x());
+      lo_y = std::min(lo_y, c.y()), hi_y = std::max(hi_y, c.y());
+    }
+  }
+  view.x0 = std::max(0, static_cast<int>(std::floor(lo_x)));
+  view.y0 = std::max(0, static_cast<int>(std::floor(lo_y)));
+  view.x1 = std::min(camera.width - 1, static_cast<int>(std::ceil(hi_x)));
+  view.y1 = std::min(camera.height - 1, static_cast<int>(std::ceil(hi_y)));
+  const std::size_t pixels = view.x1 < view.x0 || view.y1 < view.y0 ? 0 :
+      static_cast<std::size_t>(view.x1 - view.x0 + 1) * static_cast<std::size_t>(view.y1 - view.y0 + 1);
+  view.item.resize(pixels);
+  view.depth.resize(pixels);
+}
+
+// The eight corners of the cube of half-edge `half` around X, in pixels; false when one is not in front
+// of the camera. Without lens distortion the projection is linear in homogeneous coordinates, so the
+// corners are the centre's image plus or minus the images of the three half edges.
+bool project_cube(const Camera& camera, const Eigen::Matrix<double, 3, 4>& P, const Eigen::Vector3d& X, double half,
+                  std::array<Eigen::Vector2d, 8>& corners) {
+  if (camera.has_distortion()) {
+    for (int k = 0; k < 8; ++k) {
+      const Eigen::Vector3d corner = X + half * Eigen::Vector3d(k & 1 ? 1 : -1, k & 2 ? 1 : -1, k & 4 ? 1 : -1);
+      if (camera.to_camera(corner).z() <= 1e-9) return false;
+      corners[k] = camera.project(corner);
+    }
+    return true;
+  }
+  const Eigen::Vector3d centre = P.leftCols<3>() * X + P.col(3);
+  const Eigen::Matrix3d edges = half * P.leftCols<3>();
+  for (int k = 0; k < 8; ++k) {
+    const Eigen::Vector3d h = centre + (k & 1 ? 1 : -1) * edges.col(0) + (k & 2 ? 1 : -1) * edges.col(1) +
+                              (k & 4 ? 1 : -1) * edges.col(2);
+    if (h.z() <= 1e-9) return false;
+    corners[k] = h.hnormalized();
+  }
+  return true;
+}
+
+// Draws the surface voxels into the camera's item buffer and gathers, per voxel, its pixels' colours.
+// A view within acos(kGrazing) of a voxel's tangent plane sees, through the voxel's footprint, surface
+// points far from it: its colours are evidence of nothing. The voxel still occludes in that view.
+constexpr double kGrazing = 0.25;
+
+void gather(View& view, const VoxelGrid& grid, const std::vector<std::size_t>& surface,
+            const std::vector<Eigen::Vector3d>& normals, std::vector<Gathered>& gathered) {
+  const Camera& camera = *view.camera;
+  const int w = view.x1 - view.x0 + 1;
+  std::fill(view.item.begin(), view.item.end(), -1);
+  std::fill(view.depth.begin(), view.depth.end(), std::numeric_limits<float>::infinity());
+  const Eigen::Matrix<double, 3, 4> P = camera.projection();
+  const double half = grid.voxel / 2;
+  std::array<Eigen::Vector2d, 8> corners;
+  std::array<Eigen::Vector2d, 16> hull;
+  std::vector<unsigned char> facing(surface.size(), 0);
+  const Eigen::Vector3d eye = camera.centre();
+  for (std::size_t s = 0; s < surface.size(); ++s) {
+    const Eigen::Vector3d X = voxel_centre(grid, surface[s]);
+    if (!project_cube(camera, P, X, half, corners)) continue;
+    facing[s] = normals[s].isZero() || normals[s].dot((eye - X).normalized()) >= kGrazing;
+    const int m = convex_hull(corners, hull);
+    if (m < 3) continue;
+    double lo_x = hull[0].x(), hi_x = lo_x, lo_y = hull[0].y(), hi_y = lo_y;
+    for (int k = 1; k < m; ++k) {
+      lo_x = std::min(lo_x, hull[k].x()), hi_x = std::max(hi_x, hull[k].x());
+      lo_y = std::min(lo_y, hull[k].y()), hi_y = std::max(hi_y, hull[k].y());
+    }
+    if (!(hi_x >= view.x0 && hi_y >= view.y0 && lo_x <= view.x1 && lo_y <= view.y1)) continue;
+    const int x0 = std::max(view.x0, static_cast<int>(std::ceil(lo_x))), x1 = std::min(view.x1, static_cast<int>(std::floor(hi_x)));
+    const int y0 = std::max(view.y0, static_cast<int>(std::ceil(lo_y))), y1 = std::min(view.y1, static_cast<int>(std::floor(hi_y)));
+    const float z = static_cast<float>(camera.to_camera(X).z());
+    for (int y = y0; y <= y1; ++y)
+      for (int x = x0; x <= x1; ++x) {
+        const Eigen::Vector2d p(x, y);
+        bool inside = true;
+        for (int k = 0; k < m && inside; ++k) inside = cross(hull[k], hull[(k + 1) % m], p) >= 0;
+        const std::size_t i = static_cast<std::size_t>(y - view.y0) * w + (x - view.x0);
+        if (inside && z < view.depth[i]) view.depth[i] = z, view.item[i] = static_cast<std::int32_t>(s);
+      }
+  }
+  for (int y = view.y0; y <= view.y1; ++y) {
+    const unsigned char* mask = view.mask->ptr<unsigned char>(y);
+    const cv::Vec3b* image = view.image->ptr<cv::Vec3b>(y);
+    const std::int32_t* item = view.item.data() + static_cast<std::size_t>(y - view.y0) * w;
+    for (int x = view.x0; x <= view.x1; ++x) {
+      const std::int32_t s = item[x - view.x0];
+      if (s < 0 || !facing[static_cast<std::size_t>(s)] || mask[x] < 128) continue;
+      const cv::Vec3b& bgr = image[x];
+      Gathered& g = gathered[static_cast<std::size_t>(s)];
+      ++g.n;
+      for (int c = 0; c < 3; ++c) g.sum[c] += bgr[2 - c];
+    }
+  }
+}
+
+struct Consistency {
+  int views = 0;
+  double sigma = 0; // RMS over channels of the standard deviation of the views' means, 8-bit levels
+  Eigen::Vector3f mean = Eigen::Vector3f::Zero();
+};
+
+// Each view's footprint is first averaged, so that texture finer than a voxel (a weave, a stripe edge
+// crossing it) is not mistaken for disagreement; what is left is whether the views see the same colour.
+Consistency consistency(const std::vector<std::vector<Gathered>>& per_camera, std::size_t s) {
+  Consistency out;
+  std::int64_t n = 0;
+  std::array<std::int64_t, 3> sum{};
+  Eigen::Vector3d mean_of_means = Eigen::Vector3d::Zero(), squares_of_means = Eigen::Vector3d::Zero();
+  for (const auto& camera : per_camera) {
+    const Gathered& g = camera[s];
+    if (g.n == 0) continue;
+    ++out.views;
+    n += g.n;
+    for (int c = 0; c < 3; ++c) {
+      sum[c] += g.sum[c];
+      const double m = static_cast<double>(g.sum[c]) / g.n;
+      mean_of_means[c] += m;
+      squares_of_means[c] += m * m;
+    }
+  }
+  if (n == 0) return out;
+  for (int c = 0; c < 3; ++c) out.mean[c] = static_cast<float>(static_cast<double>(sum[c]) / static_cast<double>(n) / 255);
+  mean_of_means /= out.views;
+  const Eigen::Vector3d variance = (squares_of_means / out.views - mean_of_means.cwiseAbs2()).cwiseMax(0.0);
+  out.sigma = std::sqrt(variance.sum() / 3);
+  return out;
+}
+
+void check_inputs(const std::vector<Camera>& cameras, const std::vector<cv::Mat>& images,
+                  const std::vector<cv::Mat>& masks, const PhotoHullOptions& options) {
+  if (!(options.threshold >= 0)) throw UsageError("--threshold must be at least 0");
+  if (options.min_views < 1) throw UsageError("--min-views must be at least 1");
+  if (options.max_iterations < 1) throw UsageError("--iterations must be at least 1");
+  if (images.size() != cameras.size() || masks.size() != cameras.size())
+    throw Error("", std::to_string(images.size()) + " images and " + std::to_string(masks.size()) + " masks for " +
+                        std::to_string(cameras.size()) + " cameras");
+  for (std::size_t c = 0; c < cameras.size(); ++c) {
+    const Camera& camera = cameras[c];
+    const std::string size = std::to_string(camera.width) + "x" + std::to_string(camera.height);
+    if (images[c].type() != CV_8UC3 || images[c].cols != camera.width || images[c].rows != camera.height)
+      throw Error("", "camera " + camera.name + ": the image is not 8-bit BGR of the camera's size " + size);
+    if (masks[c].type() != CV_8UC1 || masks[c].cols != camera.width || masks[c].rows != camera.height)
+      throw Error("", "camera " + camera.name + ": the mask is not 8-bit of the camera's size " + size);
+  }
+}
+
+// A hull made from these masks projects inside them (all of it, or all but what --min-views let
+// through); one from another capture or frame mostly does not.
+void check_hull_fits(const std::vector<Camera>& cameras, const std::vector<cv::Mat>& masks, const VoxelGrid& hull) {
+  std::vector<std::size_t> inside_voxels;
+  for (std::size_t i = 0; i < hull.value.size(); ++i)
+    if (occupied(hull.value[i])) inside_voxels.push_back(i);
+  if (inside_voxels.empty()) throw Error("", "the hull is empty");
+  std::vector<int> accepted(inside_voxels.size(), 0);
+  parallel_for(inside_voxels.size(), [&](std::size_t k) {
+    const Eigen::Vector3d X = voxel_centre(hull, inside_voxels[k]);
+    for (std::size_t c = 0; c < cameras.size(); ++c) {
+      if (!cameras[c].in_front(X)) continue;
+      const Eigen::Vector2d p = cameras[c].project(X);
+      const long x = std::lround(p.x()), y = std::lround(p.y());
+      if (x >= 0 && y >= 0 && x < masks[c].cols && y < masks[c].rows &&
+          masks[c].at<unsigned char>(static_cast<int>(y), static_cast<int>(x)) >= 128)
+        ++accepted[k];
+    }
+  });
+  long sum = 0;
+  for (int a : accepted) sum += a;
+  const double fraction = static_cast<double>(sum) / (static_cast<double>(inside_voxels.size()) * cameras.size());
+  if (fraction < 0.5)
+    throw Error("", "the hull does not fit this frame's silhouettes: its voxels project inside the masks " +
+                        std::to_string(static_cast<int>(std::lround(100 * fraction))) + "% of the time");
+}
+
+} // namespace
+
+PhotoHull photo_hull(const std::vector<Camera>& cameras, const std::vector<cv::Mat>& images,
+                     const std::vector<cv::Mat>& masks, const VoxelGrid& hull, const PhotoHullOptions& options) {
+  check_inputs(cameras, images, masks, options);
+  check_hull_fits(cameras, masks, hull);
+  Eigen::Vector3i lo = hull.dims, hi = Eigen::Vector3i::Constant(-1);
+  for (int z = 0; z < hull.dims.z(); ++z)
+    for (int y = 0; y < hull.dims.y(); ++y)
+      for (int x = 0; x < hull.dims.x(); ++x)
+        if (occupied(hull.value[hull.index(x, y, z)])) {
+          lo = lo.cwiseMin(Eigen::Vector3i(x, y, z));
+          hi = hi.cwiseMax(Eigen::Vector3i(x, y, z));
+        }
+  std::vector<View> views(cameras.size());
+  parallel_for(views.size(), [&](std::size_t c) {
+    views[c].camera = &cameras[c], views[c].image = &images[c], views[c].mask = &masks[c];
+    place(views[c], hull, lo, hi);
+  });
+
+  PhotoHull out;
+  out.grid = hull;
+  std::vector<std::size_t> surface;
+  std::vector<Consistency> judged;
+  for (;;) {
+    surface = surface_voxels(out.grid);
+    std::vector<Eigen::Vector3d> normals(surface.size());
+    parallel_for(surface.size(), [&](std::size_t s) { normals[s] = voxel_normal(out.grid, surface[s]); });
+    std::vector<std::vector<Gathered>> per_camera(cameras.size(), std::vector<Gathered>(surface.size()));
+    parallel_for(views.size(), [&](std::size_t c) { gather(views[c], out.grid, surface, normals, per_camera[c]); });
+    judged.assign(surface.size(), {});
+    parallel_for(surface.size(), [&](std::size_t s) { judged[s] = consistency(per_camera, s); });
+    if (out.iterations == options.max_iterations) break;
+    ++out.iterations;
+    long carved = 0;
+    for (std::size_t s = 0; s < surface.size(); ++s)
+      if (judged[s].views >= options.min_views && judged[s].sigma > options.threshold) {
+        out.grid.value[surface[s]] = 0;
+        ++carved;
+      }
+    out.carved += carved;
+    if (carved == 0) {
+      out.converged = true;
+      break;
+    }
+  }
+  // The last judgement was of the final surface: its means are the colours.
+  out.colour.assign(out.grid.value.size(), Eigen::Vector3f::Zero());
+  out.surface = static_cast<long>(surface.size());
+  for (std::size_t s = 0; s < surface.size(); ++s) {
+    out.colour[surface[s]] = judged[s].mean;
+    out.unseen += judged[s].views == 0;
+  }
+  if (out.grid.occupied() == 0) throw Error("", "every voxel was carved: the threshold is too low for these images");
+  return out;
+}
+
+} // namespace gv

@@ -1,0 +1,53 @@
+#pragma once
+// The photo hull (the paper's §3.1): the visual hull carved by Generalized Voxel Coloring (Culbertson,
+// Malzbender & Slabaugh 1999, GVC-IB) until every surface voxel is colour-consistent.
+//
+// A pass: the surface voxels (occupied, value >= 0.5, with a 6-neighbour that is not) are drawn into one
+// item buffer per camera — every pixel whose centre lies in the convex projection of a voxel's cube names
+// the nearest such voxel — so that visibility is exact for the current surface. Each voxel gathers the
+// pixels that name it, inside the silhouette only (a footprint that overlaps the backdrop at a silhouette
+// edge is not evidence against it), and only in the views that face it: its normal, from the occupancy
+// gradient, within 75.5° of the direction to the camera (a grazing view's footprint shows surface far
+// from the voxel). A voxel seen by at least min_views cameras whose colours disagree is carved: the
+// standard deviation across its views of each view's mean colour (the RMS over R, G, B, in 8-bit levels)
+// above threshold. Culbertson et al. pool all the pixels instead; averaging per view first keeps texture
+// finer than a voxel (a weave, a stripe's edge) from reading as disagreement, which at 1 cm voxels and a
+// few pixels per voxel it otherwise does. All the inconsistent voxels of a pass go at once; the passes
+// repeat, with fresh item buffers, until one carves nothing or max_iterations is reached.
+//
+// Kept voxels keep the hull's fractional occupancy; each final surface voxel's mean colour is returned.
+#include "libshared/camera.h"
+#include "libshared/voxel_grid.h"
+
+#include <Eigen/Core>
+#include <opencv2/core.hpp>
+
+#include <vector>
+
+namespace gv {
+
+struct PhotoHullOptions {
+  double threshold = 20;   // σ above which a voxel's colours disagree, 8-bit levels
+  int min_views = 2;       // a voxel seen by fewer cameras is never carved
+  int max_iterations = 64; // passes at most
+};
+
+struct PhotoHull {
+  VoxelGrid grid;                      // the hull with the carved voxels at 0
+  std::vector<Eigen::Vector3f> colour; // per voxel of grid, RGB in [0, 1]: the mean of the pixels that
+                                       // see a final surface voxel, zero elsewhere
+  int iterations = 0;                  // carving passes run
+  bool converged = false;              // the last pass carved nothing (else max_iterations stopped it)
+  long carved = 0;                     // voxels carved in all
+  long surface = 0;                    // final surface voxels
+  long unseen = 0;                     // final surface voxels seen by no camera
+};
+
+// cameras, images (8-bit BGR) and masks (8-bit, >= 128 = person) in rig order, each of its camera's size.
+// Throws gv::Error("", reason) for images or masks that do not fit the cameras, or for a hull that does
+// not lie in these silhouettes (most of its voxels project outside some mask: a hull of another capture
+// or frame); gv::UsageError for options out of range.
+PhotoHull photo_hull(const std::vector<Camera>& cameras, const std::vector<cv::Mat>& images,
+                     const std::vector<cv::Mat>& masks, const VoxelGrid& hull, const PhotoHullOptions& options);
+
+} // namespace gv
