@@ -21,9 +21,20 @@ bright pixels (mean and covariance, outliers such as LED points trimmed) must be
 good share of the border is dark (a dark wall, as in the Tsinghua dome) dark pixels count as backdrop
 too. A pixel is backdrop when its chromaticity is close to the screen's and its brightness is at least
 *--shadow* times the screen's, so shadows on the floor stay backdrop. Then an opening removes specks, a
-closing fills cracks, the largest connected component is the person, small holes are filled, and along
-the outline each pixel's coverage is estimated from the nearby person and backdrop colours: a pixel is
-person when at least half of it is.
+closing fills cracks, the largest connected component is the person and small holes are filled.
+
+That key then seeds GrabCut (Rother, Kolmogorov and Blake) as a trimap: the keyed person deeper than
+*--core* pixels is sure person, what lies beyond a band of *--band* times the person's height is sure
+backdrop, and in the band a colour model of each side and a smoothness term decide. This recovers what
+the key cannot tell from the backdrop by brightness or chroma alone, such as dark hair against a dark
+wall or clothes shaded towards the floor's colour, and drops thin wall structures the key attached to
+the person. Dark pixels within *--dark-reach* of the band's width start as probable person, so that the
+person's colour model holds its dark parts; the colour models compare colours under a tone curve
+(*--gamma*) that lifts the shadows. Large windows are cut at a reduced scale (*--pixels*).
+
+Last, along the outline each pixel's coverage is estimated from the nearby person and backdrop colours:
+a pixel is person when at least half of it is. *--grow* dilates the result, for reference silhouettes
+that are drawn a little outside the person's edge.
 
 An image whose border is not a backdrop at all is refused with a message that says what colour the
 border is, rather than written as an empty or full mask.
@@ -63,6 +74,31 @@ border is, rather than written as an empty or full mask.
 
 *--holes* _FRACTION_
 	Holes in the person smaller than this fraction of the image are filled (default 0.002).
+
+*--grabcut* _ROUNDS_
+	GrabCut rounds in the band around the keyed person; 0 keeps the key as it is (default 4). With a
+	clean plate the key is used as it is.
+
+*--band* _FRACTION_
+	Width of the band GrabCut decides, as a fraction of the keyed person's height (default 0.08).
+
+*--dark-reach* _FRACTION_
+	Dark pixels closer to the person than this fraction of the band start as probable person
+	(default 0.33); further out they start as probable backdrop.
+
+*--core* _PIXELS_
+	Depth inside the keyed person beyond which it is sure person, and the radius of the opening that
+	keeps thin attached structures out of that seed (default 3).
+
+*--gamma* _EXPONENT_
+	The tone curve under which GrabCut compares colours; below 1 it lifts the shadows (default 0.6).
+
+*--pixels* _N_
+	GrabCut windows larger than this many pixels are cut at a reduced scale and the outline is
+	interpolated back (default 100000); larger values are slower and a little sharper.
+
+*--grow* _PIXELS_
+	Dilate the final mask by this radius (default 0).
 
 *--no-refine*
 	Skip the coverage estimate along the outline.

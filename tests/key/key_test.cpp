@@ -1,7 +1,9 @@
 // gv-key's accuracy, measured: mean IoU against the true masks of a 10-camera synthetic capture and
-// against the silhouettes shipped with the Tsinghua dome set. The figures are printed. The synthetic
-// floor sits a little below its target (0.99); the Tsinghua one sits below what gv-key reaches today
-// (0.87), which is short of the 0.95 target: black hair against the black wall is lost.
+// against the silhouettes shipped with the Tsinghua dome set. The figures are printed; the floors sit
+// just under what gv-key reaches (synthetic 0.992; Tsinghua 0.935 with the defaults and 0.942 with
+// --grow 1, since those silhouettes are drawn about a pixel outside the person's edge). The Tsinghua
+// figure is short of its 0.95 target: in a few views GrabCut gives wall enclosed between an arm and the
+// body, or a lit strip of wall above the head, to the person.
 #include "libshared/error.h"
 #include "tools/gv-key/key.h"
 #include "tools/gv-synth/actor.h"
@@ -47,13 +49,15 @@ TEST(Key, SyntheticCaptureIoU) {
   }
   std::printf("gv-key mean IoU on a 10-camera 720x576 synthetic capture (walk, frame 11): %.4f (worst %.4f)\n",
               sum / n, worst);
-  EXPECT_GE(sum / n, 0.985);
+  EXPECT_GE(sum / n, 0.99);
 }
 
 TEST(Key, TsinghuaDomeIoU) {
   std::filesystem::path dir = std::filesystem::path(GV_SOURCE_DIR) / "../shared/data/tsinghua_dome_wd2";
   if (!std::filesystem::exists(dir / "images")) GTEST_SKIP() << "needs " << dir.string();
-  double sum = 0, worst = 1;
+  gv::key::KeyOptions grown;
+  grown.grow = 1;
+  double sum = 0, sum_grown = 0, worst = 1;
   int n = 0;
   for (int c = 0; c < 20; ++c) {
     std::string stem = "WD2_" + std::to_string(c) + "_00020";
@@ -63,11 +67,14 @@ TEST(Key, TsinghuaDomeIoU) {
     ASSERT_FALSE(truth.empty());
     double x = iou(gv::key::key(image, {}), truth);
     sum += x;
+    sum_grown += iou(gv::key::key(image, grown), truth);
     worst = std::min(worst, x);
     ++n;
   }
-  std::printf("gv-key mean IoU on tsinghua_dome_wd2 (20 views): %.4f (worst %.4f)\n", sum / n, worst);
-  EXPECT_GE(sum / n, 0.85);
+  std::printf("gv-key mean IoU on tsinghua_dome_wd2 (20 views): %.4f (worst %.4f); with --grow 1: %.4f\n", sum / n,
+              worst, sum_grown / n);
+  EXPECT_GE(sum / n, 0.93);
+  EXPECT_GE(sum_grown / n, 0.94);
 }
 
 TEST(Key, RefusesAnImageThatIsNotABackdrop) {
@@ -99,6 +106,26 @@ TEST(Key, ShadowsStayBackdrop) {
   cv::Mat mask = gv::key::key(image, {});
   EXPECT_EQ(cv::countNonZero(mask(cv::Rect(10, 55, 30, 10))), 0);
   EXPECT_GT(cv::countNonZero(mask(cv::Rect(44, 10, 8, 40))), 300);
+}
+
+// A person with dark hair in front of a dark wall above a green floor: the key gives the hair to the
+// wall, GrabCut gives it back.
+TEST(Key, DarkHairAgainstADarkWall) {
+  cv::Mat image(240, 160, CV_8UC3, cv::Scalar(10, 11, 10));
+  cv::rectangle(image, cv::Rect(0, 150, 160, 90), cv::Scalar(40, 130, 45), cv::FILLED);
+  cv::Mat noise(image.size(), CV_8UC3);
+  cv::randn(noise, cv::Scalar::all(0), cv::Scalar::all(2));
+  cv::add(image, noise, image);
+  cv::rectangle(image, cv::Rect(65, 70, 30, 150), cv::Scalar(40, 40, 200), cv::FILLED); // red clothes
+  cv::circle(image, cv::Point(80, 55), 14, cv::Scalar(110, 150, 200), cv::FILLED);      // the face
+  cv::ellipse(image, cv::Point(80, 44), cv::Size(16, 10), 0, 180, 360, cv::Scalar(12, 17, 26), cv::FILLED); // hair
+  cv::Rect hair(70, 36, 20, 6);
+  gv::key::KeyOptions without;
+  without.iterations = 0;
+  EXPECT_LT(cv::countNonZero(gv::key::key(image, without)(hair)), hair.area() / 4);
+  gv::key::KeyOptions with; // the whole band: this person is small, the hair thick
+  with.dark_reach = 1;
+  EXPECT_GT(cv::countNonZero(gv::key::key(image, with)(hair)), hair.area() * 3 / 4);
 }
 
 TEST(Key, CleanPlate) {

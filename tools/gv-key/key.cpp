@@ -56,8 +56,24 @@ Backdrop estimate(const cv::Mat& image, const KeyOptions& o, const std::string& 
   Backdrop b;
   b.dark = double(px.size() - bright.size()) >= 0.2 * double(px.size());
   if (bright.size() >= std::max<std::size_t>(16, px.size() / 10)) {
-    // Mean and covariance, trimmed of what is not screen (LEDs, a foot at the border) in a few rounds.
+    // Mean and covariance, trimmed of what is not screen (LEDs, a foot at the border, the lit parts of a
+    // dark wall) in a few rounds. The first round keeps what lies near the per-axis median, measured in
+    // median absolute deviations, so that a second colour in the border cannot widen the screen's spread.
     std::vector<bool> inlier(bright.size(), true);
+    {
+      Eigen::Vector2d median, spread;
+      for (int axis = 0; axis < 2; ++axis) {
+        std::vector<double> v;
+        for (const auto& c : bright) v.push_back(c[axis]);
+        std::nth_element(v.begin(), v.begin() + long(v.size() / 2), v.end());
+        median[axis] = v[v.size() / 2];
+        for (auto& x : v) x = std::abs(x - median[axis]);
+        std::nth_element(v.begin(), v.begin() + long(v.size() / 2), v.end());
+        spread[axis] = 1.4826 * v[v.size() / 2] + 1e-3;
+      }
+      for (std::size_t i = 0; i < bright.size(); ++i)
+        inlier[i] = ((bright[i] - median).array() / spread.array()).square().sum() < 9;
+    }
     for (int round = 0; round < 4; ++round) {
       Eigen::Vector2d mean = Eigen::Vector2d::Zero();
       Eigen::Matrix2d cov = Eigen::Matrix2d::Zero();
@@ -91,6 +107,9 @@ Backdrop estimate(const cv::Mat& image, const KeyOptions& o, const std::string& 
   return b;
 }
 
+// What the key makes of a pixel.
+constexpr unsigned char kScreen = 0, kDark = 1, kPerson = 255;
+
 cv::Mat classify(const cv::Mat& image, const KeyOptions& o, const Backdrop& b) {
   cv::Mat person(image.size(), CV_8UC1);
   const double limit = o.threshold * o.threshold;
@@ -98,12 +117,12 @@ cv::Mat classify(const cv::Mat& image, const KeyOptions& o, const Backdrop& b) {
     for (int x = 0; x < image.cols; ++x) {
       const auto& p = image.at<cv::Vec3b>(y, x);
       double level = brightness(p);
-      bool backdrop = b.dark && level < o.dark;
-      if (!backdrop && b.screen && level >= o.shadow * b.brightness) {
+      unsigned char label = b.dark && level < o.dark ? kDark : kPerson;
+      if (label == kPerson && b.screen && level >= o.shadow * b.brightness) {
         Eigen::Vector2d d = chroma(p) - b.mean;
-        backdrop = d.dot(b.inverse * d) < limit;
+        if (d.dot(b.inverse * d) < limit) label = kScreen;
       }
-      person.at<unsigned char>(y, x) = backdrop ? 0 : 255;
+      person.at<unsigned char>(y, x) = label;
     }
   return person;
 }
@@ -148,6 +167,69 @@ void fill_small_holes(cv::Mat& mask, double fraction) {
   }
 }
 
+// GrabCut (Rother, Kolmogorov & Blake 2004) in a band around the keyed person. The key is sure where it
+// is far from its outline: deep inside the person, and beyond the band. Within the band the colour
+// models and the smoothness term decide, which recovers what the key cannot tell from the backdrop by
+// brightness or chroma alone (dark hair against a dark wall, shaded clothes against a lit floor) and
+// drops what it wrongly attached (a lit grid line on the wall).
+cv::Mat grabcut(const cv::Mat& image, const cv::Mat& person, const cv::Mat& labels, const KeyOptions& o) {
+  // Thin things the key attached to the person are no seed: the band and the sure person grow from the
+  // person opened by the core's radius.
+  int r = int(std::lround(o.core));
+  cv::Mat body;
+  cv::morphologyEx(person, body, cv::MORPH_OPEN, cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(2 * r + 1, 2 * r + 1)));
+  if (cv::countNonZero(body) == 0) body = person;
+  cv::Rect box = cv::boundingRect(body);
+  int band = std::max(2, int(std::lround(o.band * box.height)));
+  cv::Rect roi = cv::Rect(box.x - band - 2, box.y - band - 2, box.width + 2 * band + 4, box.height + 2 * band + 4) &
+                 cv::Rect(0, 0, image.cols, image.rows);
+  cv::Mat inside, outside;
+  cv::distanceTransform(body(roi), inside, cv::DIST_L2, 3);
+  cv::distanceTransform(255 - body(roi), outside, cv::DIST_L2, 3);
+  // Dark pixels close to the person start as probable person, so that its colour model holds the dark
+  // parts (hair) the key gave to the wall; further out they start as probable wall, so that the wall
+  // enclosed between an arm and the body does not teach the person's model the wall's colour.
+  const float dark_reach = float(o.dark_reach * band);
+  cv::Mat trimap(roi.size(), CV_8UC1);
+  for (int y = 0; y < roi.height; ++y)
+    for (int x = 0; x < roi.width; ++x) {
+      unsigned char label = labels.at<unsigned char>(y + roi.y, x + roi.x), t;
+      float out = outside.at<float>(y, x);
+      if (inside.at<float>(y, x) > o.core) t = cv::GC_FGD;
+      else if (out > band) t = cv::GC_BGD;
+      else if (label == kPerson || (label == kDark && out <= dark_reach)) t = cv::GC_PR_FGD;
+      else t = cv::GC_PR_BGD;
+      trimap.at<unsigned char>(y, x) = t;
+    }
+  // The graph cut's cost grows with the window's area: large windows are cut at a reduced scale, and
+  // the outline found there is brought back by linear interpolation.
+  double scale = std::min(1.0, std::sqrt(o.pixels / roi.area()));
+  cv::Mat colour = image(roi), seeds = trimap;
+  if (scale < 1) {
+    cv::Size size(std::max(1, int(std::lround(roi.width * scale))), std::max(1, int(std::lround(roi.height * scale))));
+    cv::resize(image(roi), colour, size, 0, 0, cv::INTER_AREA);
+    cv::resize(trimap, seeds, size, 0, 0, cv::INTER_NEAREST);
+  }
+  // The colour models see the image through a tone curve that lifts the shadows, where camera noise is
+  // small in absolute terms and dark hair differs from a dark wall by a few levels only.
+  cv::Mat lut(1, 256, CV_8UC1), toned;
+  for (int i = 0; i < 256; ++i) lut.at<unsigned char>(i) = cv::saturate_cast<unsigned char>(255 * std::pow(i / 255.0, o.gamma));
+  cv::LUT(colour, lut, toned);
+  // grabCut seeds its colour models with k-means on OpenCV's per-thread generator: a fixed state makes
+  // the mask the same whichever thread keys the image.
+  cv::theRNG().state = 0x6776;
+  cv::Mat bgd, fgd;
+  cv::grabCut(toned, seeds, cv::Rect(), bgd, fgd, o.iterations, cv::GC_INIT_WITH_MASK);
+  cv::Mat cut = (seeds & 1) != 0;
+  if (scale < 1) {
+    cv::resize(cut, cut, roi.size(), 0, 0, cv::INTER_LINEAR);
+    cut = cut >= 128;
+  }
+  cv::Mat out = cv::Mat::zeros(person.size(), CV_8UC1);
+  cut.copyTo(out(roi));
+  return out;
+}
+
 // Half-coverage along the outline: each pixel of a thin band around it is unmixed against the mean
 // colours of the sure person and sure backdrop pixels near it.
 void refine_outline(cv::Mat& mask, const cv::Mat& image) {
@@ -187,13 +269,14 @@ void refine_outline(cv::Mat& mask, const cv::Mat& image) {
 
 cv::Mat key(const cv::Mat& image, const KeyOptions& o, const cv::Mat& plate, const std::string& file) {
   if (image.empty() || image.type() != CV_8UC3) throw Error(file, "not an 8-bit colour image");
-  cv::Mat mask;
+  cv::Mat mask, labels;
   if (!plate.empty()) {
     if (plate.size() != image.size() || plate.type() != CV_8UC3)
       throw Error(file, "the clean plate's size or type differs from the image's");
     mask = classify_with_plate(image, o, plate);
   } else {
-    mask = classify(image, o, estimate(image, o, file));
+    labels = classify(image, o, estimate(image, o, file));
+    mask = labels == kPerson;
   }
   if (o.open > 0)
     cv::morphologyEx(mask, mask, cv::MORPH_OPEN,
@@ -203,10 +286,16 @@ cv::Mat key(const cv::Mat& image, const KeyOptions& o, const cv::Mat& plate, con
                      cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(2 * o.close + 1, 2 * o.close + 1)));
   mask = largest_component(mask, file);
   fill_small_holes(mask, o.holes);
+  if (o.iterations > 0 && !labels.empty()) {
+    mask = largest_component(grabcut(image, mask, labels, o), file);
+    fill_small_holes(mask, o.holes);
+  }
   if (o.refine) {
     refine_outline(mask, image);
     mask = largest_component(mask, file);
   }
+  if (o.grow > 0)
+    cv::dilate(mask, mask, cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(2 * o.grow + 1, 2 * o.grow + 1)));
   return mask;
 }
 

@@ -10,8 +10,12 @@
 //    when it is dark and the backdrop has a dark part.
 // 3. Morphological opening and closing, the largest connected component as the person, small holes
 //    filled.
-// 4. Along the outline each pixel's coverage is estimated from the local person and backdrop colours
+// 4. GrabCut in a band around that person, seeded from the key as a trimap: deep inside the person is
+//    sure person, beyond the band sure backdrop, and in between the colour models and the smoothness
+//    term decide (dark hair against a dark wall, shaded clothes, grid lines the key attached).
+// 5. Along the outline each pixel's coverage is estimated from the local person and backdrop colours
 //    (α = (C−B)·(F−B)/|F−B|²); pixels with α ≥ 0.5 are person, like a renderer's half-coverage rule.
+// 6. Optionally the mask is grown by a few pixels, for silhouettes that are drawn outside the edge.
 #include <opencv2/core.hpp>
 
 #include <string>
@@ -26,6 +30,13 @@ struct KeyOptions {
   double dark = 0.09;          // brightness (0..1) below which a pixel is dark
   int open = 1, close = 0;     // radii in pixels of the clean-up
   double holes = 0.002;        // holes smaller than this fraction of the image are filled
+  int iterations = 4;          // GrabCut rounds in the band around the keyed person (0: none)
+  double band = 0.08;          // that band's width, as a fraction of the person's height
+  double dark_reach = 0.33;    // dark pixels this far into the band (fraction of its width) start as probable person
+  double core = 3;             // depth in pixels beyond which the keyed person is sure person
+  double gamma = 0.6;          // tone curve under which GrabCut compares colours (1: none)
+  double pixels = 1e5;         // GrabCut windows larger than this many pixels are cut at a reduced scale
+  int grow = 0;                // radius in pixels by which the final mask is dilated
   bool refine = true;          // the coverage estimate along the outline
 };
 

@@ -116,6 +116,25 @@ int main(int argc, char** argv) {
   app.add_option("--holes", k.holes, "Holes smaller than this fraction of the image are filled")
       ->check(CLI::Range(0.0, 1.0))
       ->capture_default_str();
+  app.add_option("--grabcut", k.iterations, "GrabCut rounds in a band around the keyed person (0: none)")
+      ->check(CLI::Range(0, 20))
+      ->capture_default_str();
+  app.add_option("--band", k.band, "Width of that band, as a fraction of the person's height")
+      ->check(CLI::Range(0.0, 1.0))
+      ->capture_default_str();
+  app.add_option("--dark-reach", k.dark_reach, "Dark pixels this far into the band (fraction of its width) start as probable person")
+      ->check(CLI::Range(0.0, 1.0))
+      ->capture_default_str();
+  app.add_option("--core", k.core, "Depth in pixels beyond which the keyed person is sure person for GrabCut")
+      ->check(CLI::Range(0.0, 50.0))
+      ->capture_default_str();
+  app.add_option("--gamma", k.gamma, "Tone curve under which GrabCut compares colours (below 1 lifts the shadows)")
+      ->check(CLI::Range(0.1, 3.0))
+      ->capture_default_str();
+  app.add_option("--pixels", k.pixels, "GrabCut windows larger than this many pixels are cut at a reduced scale")
+      ->check(CLI::Range(1e3, 1e8))
+      ->capture_default_str();
+  app.add_option("--grow", k.grow, "Radius in pixels by which the final mask is dilated")->check(CLI::Range(0, 50))->capture_default_str();
   app.add_flag("--no-refine", o.no_refine, "Skip the half-coverage estimate along the outline");
   return cli.run(argc, argv, [&] {
     o.key.refine = !o.no_refine;
