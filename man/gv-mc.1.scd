@@ -6,7 +6,7 @@ gv-mc - the surface of a volume as a closed, smoothed mesh
 
 # SYNOPSIS
 
-*gv-mc* _VOLUME.vdb_ *-o* _mesh.ply_ [_options_]
+*gv-mc* _VOLUME.vdb_ *-o* _mesh.ply_ [*--capture* _DIR_ *--motion* _M_ *--frame* _F_] [_options_]
 
 # DESCRIPTION
 
@@ -53,6 +53,13 @@ its genus; a genus other than 0 (with *--keep-topology*) is also reported here a
 *--lambda* _L_, *--mu* _M_
 	Taubin's factors (defaults 0.5 and -0.53).
 
+*--capture* _DIR_ *--motion* _M_ *--frame* _F_
+	Colour the vertices from the capture tree's camera images of that frame: each vertex blends the
+	cameras in which it is visible (a depth buffer of the mesh itself), weighted by the cosine between
+	its normal and the direction to the camera, as the paper's §3.1 describes. A vertex that no camera
+	sees takes the mean colour of its seen neighbours, spread ring by ring. *--stats* records
+	*vertices_seen*.
+
 *--keep-topology*
 	Mesh the occupancy as it is, handles and cavities included, without the genus-0 repair (for a
 	surface whose handles are real, or to see what the repair changed).
@@ -70,6 +77,7 @@ surface at the iso value); *2* bad usage.
 
 ```
 gv-mc walk/0012.hull.vdb -o walk/0012.ply
+gv-mc walk/0012.photo.vdb --capture capture --motion walk --frame 12 -o walk/0012.ply
 gv-mc photo.vdb --smooth 0 -o raw.ply
 gv-mc -v hull.vdb --stats mc.json -o mesh.ply
 gv-mc hull.vdb --keep-topology -o as-carved.ply

@@ -1,4 +1,5 @@
 // gv-mc: the surface of a volume as a closed, smoothed mesh (the paper's §3.1).
+#include "formats/capture.h"
 #include "formats/mesh.h"
 #include "formats/voxel_volume.h"
 #include "libshared/cli.h"
@@ -7,17 +8,25 @@
 #include "libshared/stats.h"
 #include "tools/gv-mc/genus_zero.h"
 #include "tools/gv-mc/surface.h"
+#include "tools/gv-mc/vertex_colour.h"
+
+#include <optional>
 
 namespace {
 
 struct Options {
-  std::string volume, output;
+  std::string volume, output, capture, motion;
+  int frame = -1;
   float iso = 0.5f;
   bool keep_topology = false;
   gv::SurfaceOptions surface;
 };
 
 int run(const Options& o) {
+  if (!o.capture.empty() && (o.motion.empty() || o.frame < 0))
+    throw gv::UsageError("--capture needs --motion and --frame");
+  std::optional<gv::Capture> capture;
+  if (!o.capture.empty()) capture.emplace(o.capture); // a bad capture fails before any work
   gv::VoxelGrid grid;
   {
     gv::Timer timer("read");
@@ -53,8 +62,19 @@ int run(const Options& o) {
   s["faces"] = topology.faces;
   s["genus"] = topology.genus;
   s["components_dropped"] = report.components - 1;
+  if (capture) {
+    gv::Timer timer("colour");
+    std::vector<cv::Mat> images;
+    for (int c = 0; c < static_cast<int>(capture->rig().cameras.size()); ++c)
+      images.push_back(capture->image(o.motion, c, o.frame));
+    try {
+      s["vertices_seen"] = gv::colour_vertices(mesh, capture->rig().cameras, images);
+    } catch (const gv::Error& e) {
+      throw gv::Error(e.file().empty() ? o.capture : e.file(), e.reason());
+    }
+  }
   gv::Timer timer("write");
-  gv::write_mesh(mesh, o.output, false);
+  gv::write_mesh(mesh, o.output, capture.has_value());
   return 0;
 }
 
@@ -72,6 +92,9 @@ int main(int argc, char** argv) {
   app.add_option("--lambda", o.surface.lambda, "Taubin shrink factor")->capture_default_str()->check(CLI::Range(0.0, 1.0));
   app.add_option("--mu", o.surface.mu, "Taubin inflate factor (negative, |mu| > lambda)")->capture_default_str()
       ->check(CLI::Range(-1.0, 0.0));
+  app.add_option("--capture", o.capture, "Colour the vertices from this capture tree's cameras");
+  app.add_option("--motion", o.motion, "With --capture, the motion");
+  app.add_option("--frame", o.frame, "With --capture, the frame")->check(CLI::Range(0, 1000000));
   app.add_flag("--keep-topology", o.keep_topology,
                "Mesh the volume as it is, handles and cavities included (no genus-0 repair)");
   return cli.run(argc, argv, [&] { return run(o); });
