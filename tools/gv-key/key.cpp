@@ -173,8 +173,8 @@ void fill_small_holes(cv::Mat& mask, double fraction) {
 // brightness or chroma alone (dark hair against a dark wall, shaded clothes against a lit floor) and
 // drops what it wrongly attached (a lit grid line on the wall).
 cv::Mat grabcut(const cv::Mat& image, const cv::Mat& person, const cv::Mat& labels, const KeyOptions& o) {
-  // Thin things the key attached to the person are no seed: the band and the sure person grow from the
-  // person opened by the core's radius.
+  // Thin things the key attached to the person (a lit grid line) are no seed: the band and the sure
+  // person grow from the person opened by the core's radius.
   int r = int(std::lround(o.core));
   cv::Mat body;
   cv::morphologyEx(person, body, cv::MORPH_OPEN, cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(2 * r + 1, 2 * r + 1)));
@@ -286,7 +286,9 @@ cv::Mat key(const cv::Mat& image, const KeyOptions& o, const cv::Mat& plate, con
                      cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(2 * o.close + 1, 2 * o.close + 1)));
   mask = largest_component(mask, file);
   fill_small_holes(mask, o.holes);
-  if (o.iterations > 0 && !labels.empty()) {
+  // A person only a few dozen pixels tall leaves the band too thin for GrabCut's colour models and
+  // smoothness to do better than the key: the key stands there.
+  if (o.iterations > 0 && !labels.empty() && o.band * cv::boundingRect(mask).height >= 4) {
     mask = largest_component(grabcut(image, mask, labels, o), file);
     fill_small_holes(mask, o.holes);
   }
