@@ -11,6 +11,7 @@
 //       the visual hull of the frame at VOXEL metres and its Marching Cubes surface, timed in process
 //       (wall and CPU seconds), with the dense occupancy (OUTDIR/occupancy.npy, float32 z×y×x) and the
 //       scene (OUTDIR/scene.json: grid placement, cameras, mask files) written for the peer programs.
+#include "bench/bench_rows.h"
 #include "formats/capture.h"
 #include "formats/mesh.h"
 #include "libshared/parallel_for.h"
@@ -23,67 +24,22 @@
 #include <nlohmann/json.hpp>
 #include <tbb/global_control.h>
 
-#include <sys/resource.h>
-
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <iostream>
-#include <random>
 #include <string>
 #include <vector>
 
 namespace {
 
-struct Triangles {
-  Eigen::MatrixX3d V;
-  Eigen::MatrixX3i F;
-};
-
-Triangles read_triangles(const std::string& path) {
-  gv::RawMesh raw = gv::read_raw_mesh(path);
-  Triangles t;
-  t.V.resize(static_cast<Eigen::Index>(raw.points.size()), 3);
-  t.F.resize(static_cast<Eigen::Index>(raw.faces.size()), 3);
-  for (std::size_t i = 0; i < raw.points.size(); ++i)
-    t.V.row(static_cast<Eigen::Index>(i)) << raw.points[i][0], raw.points[i][1], raw.points[i][2];
-  for (std::size_t f = 0; f < raw.faces.size(); ++f)
-    t.F.row(static_cast<Eigen::Index>(f)) << raw.faces[f][0], raw.faces[f][1], raw.faces[f][2];
-  return t;
-}
-
-void row(const std::string& name, double value, const char* unit) {
-  std::printf("%s\t%.6g\t%s\n", name.c_str(), value, unit);
-}
-
-// n points spread by area (a fixed seed, so every run measures the same points): vertices alone would
-// weigh the finely tessellated parts of a surface more than the coarse ones.
-Eigen::MatrixX3d area_samples(const Triangles& t, int n) {
-  std::vector<double> cumulative(static_cast<std::size_t>(t.F.rows()));
-  double total = 0;
-  for (Eigen::Index f = 0; f < t.F.rows(); ++f) {
-    const Eigen::Vector3d a = t.V.row(t.F(f, 0)), b = t.V.row(t.F(f, 1)), c = t.V.row(t.F(f, 2));
-    total += 0.5 * (b - a).cross(c - a).norm();
-    cumulative[static_cast<std::size_t>(f)] = total;
-  }
-  std::mt19937_64 random(1);
-  std::uniform_real_distribution<double> unit(0, 1);
-  Eigen::MatrixX3d Q(n, 3);
-  for (int i = 0; i < n; ++i) {
-    const auto f = std::lower_bound(cumulative.begin(), cumulative.end(), unit(random) * total) - cumulative.begin();
-    const Eigen::Index face = std::min<Eigen::Index>(f, t.F.rows() - 1);
-    double u = unit(random), v = unit(random);
-    if (u + v > 1) u = 1 - u, v = 1 - v;
-    const Eigen::Vector3d a = t.V.row(t.F(face, 0)), b = t.V.row(t.F(face, 1)), c = t.V.row(t.F(face, 2));
-    Q.row(i) = (a + u * (b - a) + v * (c - a)).transpose();
-  }
-  return Q;
-}
+using gv::bench::area_samples;
+using gv::bench::Clock;
+using gv::bench::row;
 
 // Distances in millimetres from the samples of `from` to the surface `to`, sorted.
-std::vector<double> distances_mm(const Triangles& from, const Triangles& to) {
+std::vector<double> distances_mm(const gv::MeshArrays& from, const gv::MeshArrays& to) {
   gv::PointMeshDistance surface(to.V, to.F);
   std::vector<double> d;
   for (const auto& c : surface.closest(area_samples(from, 200000))) d.push_back(1000 * std::sqrt(c.squared_distance));
@@ -99,7 +55,7 @@ void print_distances(const std::string& name, const std::vector<double>& d) {
 }
 
 int distance(const std::string& name, const std::string& mesh, const std::string& truth) {
-  const Triangles a = read_triangles(mesh), b = read_triangles(truth);
+  const gv::MeshArrays a = gv::bench::read_mesh_arrays(mesh), b = gv::bench::read_mesh_arrays(truth);
   print_distances(name + "/mesh_to_truth", distances_mm(a, b));
   print_distances(name + "/truth_to_mesh", distances_mm(b, a));
   return 0;
@@ -107,7 +63,7 @@ int distance(const std::string& name, const std::string& mesh, const std::string
 
 // The pixels whose centres the mesh covers in a camera: every triangle with all corners in front of
 // it, drawn straight between its projected corners (exact in the limit of small triangles).
-cv::Mat coverage(const gv::Camera& camera, const Triangles& t) {
+cv::Mat coverage(const gv::Camera& camera, const gv::MeshArrays& t) {
   cv::Mat covered(camera.height, camera.width, CV_8U, cv::Scalar(0));
   std::vector<Eigen::Vector2d> pixel(static_cast<std::size_t>(t.V.rows()));
   std::vector<bool> front(pixel.size());
@@ -143,7 +99,7 @@ cv::Mat coverage(const gv::Camera& camera, const Triangles& t) {
 int iou(const std::string& name, const std::string& dir, const std::string& motion, int frame,
         const std::string& mesh) {
   const gv::Capture capture(dir);
-  const Triangles t = read_triangles(mesh);
+  const gv::MeshArrays t = gv::bench::read_mesh_arrays(mesh);
   const auto& cameras = capture.rig().cameras;
   std::vector<double> ratio(cameras.size());
   gv::parallel_for(cameras.size(), [&](std::size_t c) {
@@ -159,22 +115,6 @@ int iou(const std::string& name, const std::string& dir, const std::string& moti
   row(name + "/iou_max", *std::max_element(ratio.begin(), ratio.end()), "");
   return 0;
 }
-
-struct Clock {
-  std::chrono::steady_clock::time_point wall = std::chrono::steady_clock::now();
-  double cpu = cpu_seconds();
-  static double cpu_seconds() {
-    rusage u{};
-    getrusage(RUSAGE_SELF, &u);
-    return static_cast<double>(u.ru_utime.tv_sec + u.ru_stime.tv_sec) +
-           1e-6 * static_cast<double>(u.ru_utime.tv_usec + u.ru_stime.tv_usec);
-  }
-  double wall_seconds() const { return std::chrono::duration<double>(std::chrono::steady_clock::now() - wall).count(); }
-  void report(const std::string& name) const {
-    row(name + "_wall", wall_seconds(), "s");
-    row(name + "_cpu", cpu_seconds() - cpu, "s");
-  }
-};
 
 void write_npy(const gv::VoxelGrid& grid, const std::string& path) {
   std::string header = "{'descr': '<f4', 'fortran_order': False, 'shape': (" + std::to_string(grid.dims.z()) +

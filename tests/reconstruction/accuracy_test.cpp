@@ -5,6 +5,7 @@
 // so that a regression, not the noise of one frame, fails them.
 #include "formats/capture.h"
 #include "formats/mesh.h"
+#include "libshared/mesh_arrays.h"
 #include "libshared/point_mesh_distance.h"
 #include "tools/gv-hull/visual_hull.h"
 #include "tools/gv-mc/marching_cubes.h"
@@ -24,33 +25,13 @@ namespace fs = std::filesystem;
 
 namespace {
 
-struct Triangles {
-  Eigen::MatrixX3d V;
-  Eigen::MatrixX3i F;
-};
-
-Triangles triangles(const gv::Mesh& mesh) {
-  Triangles t;
-  t.V.resize(static_cast<Eigen::Index>(mesh.n_vertices()), 3);
-  t.F.resize(static_cast<Eigen::Index>(mesh.n_faces()), 3);
-  for (auto v : mesh.vertices()) {
-    const auto p = mesh.point(v);
-    t.V.row(v.idx()) << p[0], p[1], p[2];
-  }
-  for (auto f : mesh.faces()) {
-    int k = 0;
-    for (auto v : mesh.fv_range(f)) t.F(f.idx(), k++) = v.idx();
-  }
-  return t;
-}
-
 struct Figures {
   double mean_mm = 0, p95_mm = 0;
 };
 
 // From the vertices of `from` (about evenly spaced on both meshes: 1 cm voxels, a 1.5 cm skin grid) to
 // the surface `to`.
-Figures distances(const Triangles& from, const Triangles& to) {
+Figures distances(const gv::MeshArrays& from, const gv::MeshArrays& to) {
   std::vector<double> d;
   for (const auto& c : gv::PointMeshDistance(to.V, to.F).closest(from.V)) d.push_back(1000 * std::sqrt(c.squared_distance));
   std::sort(d.begin(), d.end());
@@ -73,8 +54,8 @@ TEST(Reconstruction, HullOfTrueMasksWithinEightMillimetres) {
   std::vector<cv::Mat> masks;
   for (int c = 0; c < static_cast<int>(capture.rig().cameras.size()); ++c) masks.push_back(capture.mask("truth/walk", c, 0));
   const gv::VoxelGrid hull = gv::visual_hull(capture.rig(), masks, gv::HullOptions{});
-  const Triangles mesh = triangles(gv::make_surface(gv::marching_cubes(hull, 0.5f), gv::SurfaceOptions{}));
-  const Triangles truth = triangles(gv::read_mesh((dir / "cap/truth/walk/0000.ply").string()));
+  const gv::MeshArrays mesh = gv::mesh_arrays(gv::make_surface(gv::marching_cubes(hull, 0.5f), gv::SurfaceOptions{}));
+  const gv::MeshArrays truth = gv::mesh_arrays(gv::read_mesh((dir / "cap/truth/walk/0000.ply").string()));
   fs::remove_all(dir);
 
   const Figures out = distances(mesh, truth), back = distances(truth, mesh);

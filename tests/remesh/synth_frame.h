@@ -3,6 +3,7 @@
 // of a motion's frame, mapped onto the sphere by gv-sphmap's stage, and the tips of its limbs (hands,
 // feet, the top of the head) found from the skeleton.
 #include "libshared/mesh.h"
+#include "libshared/mesh_arrays.h"
 #include "libshared/point_mesh_distance.h"
 #include "tools/gv-remesh/remesh.h"
 #include "tools/gv-sphmap/sphmap.h"
@@ -58,18 +59,8 @@ inline Mesh mapped_frame(const synth::Actor& actor, const std::string& motion, s
 
 // Distance (world units) from each tip of the posed mesh to the geometry image's surface.
 inline std::vector<double> tip_distances(const Mesh& posed, const std::vector<LimbTip>& tips, const GeometryImage& image) {
-  Mesh surface = geometry_image_mesh(image);
-  Eigen::MatrixX3d V(static_cast<long>(surface.n_vertices()), 3);
-  for (auto v : surface.vertices()) {
-    const auto& p = surface.point(v);
-    V.row(v.idx()) << p[0], p[1], p[2];
-  }
-  Eigen::MatrixX3i F(static_cast<long>(surface.n_faces()), 3);
-  for (auto f : surface.faces()) {
-    int k = 0;
-    for (auto v : surface.fv_range(f)) F(f.idx(), k++) = v.idx();
-  }
-  PointMeshDistance distance(V, F);
+  const MeshArrays surface = mesh_arrays(geometry_image_mesh(image));
+  PointMeshDistance distance(surface.V, surface.F);
   std::vector<double> out;
   for (const auto& tip : tips) {
     const auto& p = posed.point(Mesh::VertexHandle(tip.vertex));

@@ -2,6 +2,7 @@
 // — its vertices and points sampled on its faces, so that a coarse mesh's large triangles count — are
 // measured against the other's surface, both ways. The PSNR is the one of Hoppe's geometry-image papers,
 // 20·log10(diagonal / RMS) with the reference's bounding-box diagonal.
+#include "libshared/mesh_arrays.h"
 #include "libshared/point_mesh_distance.h"
 #include "libshared/stats.h"
 #include "tools/gv-diff/grade.h"
@@ -15,33 +16,10 @@
 namespace gv {
 namespace {
 
-struct Arrays {
-  Eigen::MatrixX3d V;
-  Eigen::MatrixX3i F;
-};
-
-Arrays arrays(const Mesh& mesh) {
-  Arrays out;
-  out.V.resize(static_cast<long>(mesh.n_vertices()), 3);
-  for (auto v : mesh.vertices()) {
-    const auto& p = mesh.point(v);
-    out.V.row(v.idx()) << p[0], p[1], p[2];
-  }
-  out.F.resize(static_cast<long>(mesh.n_faces()), 3);
-  for (auto f : mesh.faces()) {
-    int k = 0;
-    for (auto v : mesh.fv_range(f)) {
-      if (k < 3) out.F(f.idx(), k) = v.idx();
-      ++k;
-    }
-  }
-  return out;
-}
-
 // The vertices, then `count` points spread over the faces in proportion to area: stratified along the
 // faces' cumulative area, placed inside each face by the R2 low-discrepancy sequence. No random numbers,
 // so the same mesh always gives the same points.
-Eigen::MatrixX3d sample_points(const Arrays& mesh, long count) {
+Eigen::MatrixX3d sample_points(const MeshArrays& mesh, long count) {
   const long faces = mesh.F.rows();
   std::vector<double> cumulative(static_cast<std::size_t>(faces));
   double total = 0;
@@ -113,7 +91,7 @@ DiffResult diff_meshes(const Mesh& a, const Mesh& b, const DiffOptions& given) {
   DiffResult result;
   auto& figures = result.figures;
   figures["kind"] = "mesh";
-  Arrays A = arrays(a), B = arrays(b);
+  MeshArrays A = mesh_arrays(a), B = mesh_arrays(b);
   if (A.V.rows() != B.V.rows()) figures["vertices"] = {A.V.rows(), B.V.rows()};
   if (A.F.rows() != B.F.rows()) figures["faces"] = {A.F.rows(), B.F.rows()};
   if (A.F.rows() == 0 || B.F.rows() == 0)

@@ -1,6 +1,7 @@
 #include "tools/gv-mc/vertex_colour.h"
 
 #include "libshared/camera_colour.h"
+#include "libshared/mesh_arrays.h"
 
 #include <algorithm>
 #include <cmath>
@@ -8,20 +9,13 @@
 namespace gv {
 
 long colour_vertices(Mesh& mesh, const std::vector<Camera>& cameras, const std::vector<cv::Mat>& images) {
-  const long n = static_cast<long>(mesh.n_vertices());
-  Eigen::MatrixX3d V(n, 3), N(n, 3);
+  const MeshArrays surface = mesh_arrays(mesh);
+  Eigen::MatrixX3d N(surface.V.rows(), 3);
   for (auto v : mesh.vertices()) {
-    const auto p = mesh.point(v);
-    const auto q = mesh.normal(v);
-    V.row(v.idx()) << p[0], p[1], p[2];
+    const auto& q = mesh.normal(v);
     N.row(v.idx()) << q[0], q[1], q[2];
   }
-  Eigen::MatrixX3i F(static_cast<long>(mesh.n_faces()), 3);
-  for (auto f : mesh.faces()) {
-    int k = 0;
-    for (auto v : mesh.fv_range(f)) F(f.idx(), k++) = v.idx();
-  }
-  CameraColour seen = camera_colour(cameras, images, V, F, V, N);
+  CameraColour seen = camera_colour(cameras, images, surface.V, surface.F, surface.V, N);
 
   // Unseen vertices, ring by ring from the seen ones, in vertex order so the result is deterministic.
   std::vector<unsigned char> known = seen.seen;
