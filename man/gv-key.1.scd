@@ -77,7 +77,10 @@ border is, rather than written as an empty or full mask.
 
 *--grabcut* _ROUNDS_
 	GrabCut rounds in the band around the keyed person; 0 keeps the key as it is (default 4). With a
-	clean plate the key is used as it is.
+	clean plate the key is used as it is, and so it is for a person too small for GrabCut: one whose
+	limbs (taken as 3% of its height) are no wider than the opening by *--core*, which would cut them
+	from its sure part (with the default core, a person under about 235 pixels tall), or whose band is
+	under 4 pixels.
 
 *--band* _FRACTION_
 	Width of the band GrabCut decides, as a fraction of the keyed person's height (default 0.08).

@@ -123,8 +123,9 @@ TEST(Key, DarkHairAgainstADarkWall) {
   gv::key::KeyOptions without;
   without.iterations = 0;
   EXPECT_LT(cv::countNonZero(gv::key::key(image, without)(hair)), hair.area() / 4);
-  gv::key::KeyOptions with; // the whole band: this person is small, the hair thick
+  gv::key::KeyOptions with; // the whole band and a thin core: this person is small, the hair thick
   with.dark_reach = 1;
+  with.core = 1;
   EXPECT_GT(cv::countNonZero(gv::key::key(image, with)(hair)), hair.area() * 3 / 4);
 }
 

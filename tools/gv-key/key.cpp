@@ -286,9 +286,11 @@ cv::Mat key(const cv::Mat& image, const KeyOptions& o, const cv::Mat& plate, con
                      cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(2 * o.close + 1, 2 * o.close + 1)));
   mask = largest_component(mask, file);
   fill_small_holes(mask, o.holes);
-  // A person only a few dozen pixels tall leaves the band too thin for GrabCut's colour models and
-  // smoothness to do better than the key: the key stands there.
-  if (o.iterations > 0 && !labels.empty() && o.band * cv::boundingRect(mask).height >= 4) {
+  // GrabCut's sure person is the key opened by the core's radius, so a person whose limbs are no wider
+  // than that opening (an arm is about 3% of a person's height) would lose them; and a person only a few
+  // dozen pixels tall leaves the band too thin for its colour models. The key stands there.
+  const double height = cv::boundingRect(mask).height;
+  if (o.iterations > 0 && !labels.empty() && o.band * height >= 4 && 0.03 * height > 2 * o.core + 1) {
     mask = largest_component(grabcut(image, mask, labels, o), file);
     fill_small_holes(mask, o.holes);
   }
