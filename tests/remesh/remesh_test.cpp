@@ -121,21 +121,33 @@ TEST(Remesh, RelaxedImagesKeepTheBorderIdentities) {
   }
 }
 
+// Density `factor` times higher on the sphere's x > 0 half than on the other.
+std::vector<double> half_dense(const SphericalMesh& m, double factor) {
+  std::vector<double> density(m.sphere.size());
+  for (std::size_t v = 0; v < density.size(); ++v) density[v] = m.sphere[v].x() > 0 ? factor : 1.0;
+  return density;
+}
+
+long on_dense_half(const std::vector<Eigen::Vector3d>& s) {
+  return std::count_if(s.begin(), s.end(), [](const Eigen::Vector3d& d) { return d.x() > 0; });
+}
+
+// Every grid triangle keeps its orientation on the sphere.
+void expect_no_folds(const OctahedralGrid& grid, const std::vector<Eigen::Vector3d>& s) {
+  for (const auto& t : grid.triangles) ASSERT_GT(s[t[0]].dot(s[t[1]].cross(s[t[2]])), 0);
+}
+
 // A mesh four times denser on one side of the sphere draws the grid's vertices there, and no grid
 // triangle folds.
 TEST(Relax, FollowsTheDensityWithoutFolds) {
   SphericalMesh m = ellipsoid(17);
   SphereLocator locator(m.sphere, m.faces);
-  std::vector<double> density(m.sphere.size());
-  for (std::size_t v = 0; v < density.size(); ++v) density[v] = m.sphere[v].x() > 0 ? 4.0 : 1.0;
+  const std::vector<double> density = half_dense(m, 4.0);
   OctahedralGrid grid = octahedral_grid(17);
   auto regular = relax_grid(grid, regular_directions(grid), locator, m.faces, density, {0, 0.5});
   auto relaxed = relax_grid(grid, regular_directions(grid), locator, m.faces, density, {50, 0.5});
-  auto count = [](const std::vector<Eigen::Vector3d>& s) {
-    return std::count_if(s.begin(), s.end(), [](const Eigen::Vector3d& d) { return d.x() > 0; });
-  };
-  EXPECT_GT(count(relaxed), count(regular) + 10);
-  for (const auto& t : grid.triangles) ASSERT_GT(relaxed[t[0]].dot(relaxed[t[1]].cross(relaxed[t[2]])), 0);
+  EXPECT_GT(on_dense_half(relaxed), on_dense_half(regular) + 10);
+  expect_no_folds(grid, relaxed);
 }
 
 // Subdividing keeps the coarse vertices and the border identities (mirrored pixels are one vertex), and
@@ -150,7 +162,7 @@ TEST(Relax, SubdivideSplitsEveryEdge) {
     ASSERT_LT((s[v] - regular[v]).norm(), 1e-12);
   }
   for (int v = 0; v < fine.vertices(); ++v) ASSERT_LT((s[v] - regular[v]).norm(), 0.02) << v;
-  for (const auto& t : fine.triangles) ASSERT_GT(s[t[0]].dot(s[t[1]].cross(s[t[2]])), 0);
+  expect_no_folds(fine, s);
 }
 
 // Coarse to fine moves density across the sphere that the finest grid alone, with as many iterations,
@@ -158,16 +170,12 @@ TEST(Relax, SubdivideSplitsEveryEdge) {
 TEST(Relax, CoarseToFineReachesFurther) {
   SphericalMesh m = ellipsoid(17);
   SphereLocator locator(m.sphere, m.faces);
-  std::vector<double> density(m.sphere.size());
-  for (std::size_t v = 0; v < density.size(); ++v) density[v] = m.sphere[v].x() > 0 ? 8.0 : 1.0;
+  const std::vector<double> density = half_dense(m, 8.0);
   OctahedralGrid grid = octahedral_grid(65);
-  auto count = [](const std::vector<Eigen::Vector3d>& s) {
-    return std::count_if(s.begin(), s.end(), [](const Eigen::Vector3d& d) { return d.x() > 0; });
-  };
   auto fine_only = relax_grid(grid, regular_directions(grid), locator, m.faces, density, {10, 0.5});
   auto multires = relax_coarse_to_fine(grid, locator, m.faces, density, {10, 0.5});
-  EXPECT_GT(count(multires), count(fine_only) + grid.vertices() / 20);
-  for (const auto& t : grid.triangles) ASSERT_GT(multires[t[0]].dot(multires[t[1]].cross(multires[t[2]])), 0);
+  EXPECT_GT(on_dense_half(multires), on_dense_half(fine_only) + grid.vertices() / 20);
+  expect_no_folds(grid, multires);
 }
 
 // With the mesh's own uniform density the grid's spread of triangle areas shrinks.
