@@ -237,54 +237,50 @@ TriangleSoup marching_cubes(const VoxelGrid& grid, float iso) {
     v[axis] += s;
     return Eigen::Vector3d(grid.origin + grid.voxel * v);
   };
+  // Calls f(x, y, p) for layer z's cubes that may be crossed, in scan order; p is the cube's padded voxel.
+  auto for_each_cube = [&](long z, auto&& f) {
+    for (long y = 0; y < sy - 1; ++y) {
+      long begin, end;
+      cube_range(y, z, begin, end);
+      const long row = (z * sy + y) * sx;
+      for (long x = begin; x < end; ++x) f(x, y, row + x);
+    }
+  };
   parallel_for(static_cast<std::size_t>(sz - 1), [&](std::size_t layer) {
     const long z = static_cast<long>(layer);
     int next = static_cast<int>(layer_vertices[layer]);
-    for (long y = 0; y < sy - 1; ++y) {
-      long begin, end;
-      cube_range(y, z, begin, end);
-      const long row = (z * sy + y) * sx;
-      for (long x = begin; x < end; ++x) {
-        const int c = cube_case[row + x];
-        if (flat.owned[c] == 0) continue;
-        const long p = row + x;
-        for (int axis = 0; axis < 3; ++axis)
-          if ((c & 1) != ((c >> (1 << axis)) & 1)) {
-            soup.vertices[next] = edge_position(x, y, z, axis);
-            edge_vertex[3 * p + axis] = next++;
-          }
-        if (flat.centres[c] == 0) continue;
-        centre_vertex[p] = next;
-        for (const auto& loop : table[c].centred_loops) {
-          Eigen::Vector3d sum = Eigen::Vector3d::Zero();
-          for (int e : loop) {
-            const int a = kEdges[e].a;
-            sum += edge_position(x + (a & 1), y + ((a >> 1) & 1), z + ((a >> 2) & 1), kEdges[e].axis);
-          }
-          soup.vertices[next++] = sum / static_cast<double>(loop.size());
+    for_each_cube(z, [&](long x, long y, long p) {
+      const int c = cube_case[p];
+      if (flat.owned[c] == 0) return;
+      for (int axis = 0; axis < 3; ++axis)
+        if ((c & 1) != ((c >> (1 << axis)) & 1)) {
+          soup.vertices[next] = edge_position(x, y, z, axis);
+          edge_vertex[3 * p + axis] = next++;
         }
+      if (flat.centres[c] == 0) return;
+      centre_vertex[p] = next;
+      for (const auto& loop : table[c].centred_loops) {
+        Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+        for (int e : loop) {
+          const int a = kEdges[e].a;
+          sum += edge_position(x + (a & 1), y + ((a >> 1) & 1), z + ((a >> 2) & 1), kEdges[e].axis);
+        }
+        soup.vertices[next++] = sum / static_cast<double>(loop.size());
       }
-    }
+    });
   });
   parallel_for(static_cast<std::size_t>(sz - 1), [&](std::size_t layer) {
-    const long z = static_cast<long>(layer);
     long next = layer_triangles[layer];
-    for (long y = 0; y < sy - 1; ++y) {
-      long begin, end;
-      cube_range(y, z, begin, end);
-      const long row = (z * sy + y) * sx;
-      for (long x = begin; x < end; ++x) {
-        const int c = cube_case[row + x];
-        const long p = row + x;
-        for (int t = flat.first[c]; t < flat.first[c + 1]; ++t) {
-          auto& out = soup.triangles[next++];
-          for (int k = 0; k < 3; ++k) {
-            const int s = flat.slot[3 * t + k];
-            out[k] = s < 12 ? edge_vertex[3 * p + edge_slot[s]] : centre_vertex[p] + s - 12;
-          }
+    for_each_cube(static_cast<long>(layer), [&](long, long, long p) {
+      const int c = cube_case[p];
+      for (int t = flat.first[c]; t < flat.first[c + 1]; ++t) {
+        auto& out = soup.triangles[next++];
+        for (int k = 0; k < 3; ++k) {
+          const int s = flat.slot[3 * t + k];
+          out[k] = s < 12 ? edge_vertex[3 * p + edge_slot[s]] : centre_vertex[p] + s - 12;
         }
       }
-    }
+    });
   });
   return soup;
 }
