@@ -30,7 +30,14 @@ the key cannot tell from the backdrop by brightness or chroma alone, such as dar
 wall or clothes shaded towards the floor's colour, and drops thin wall structures the key attached to
 the person. Dark pixels within *--dark-reach* of the band's width start as probable person, so that the
 person's colour model holds its dark parts; the colour models compare colours under a tone curve
-(*--gamma*) that lifts the shadows. Large windows are cut at a reduced scale (*--pixels*).
+(*--gamma*) that lifts the shadows. Large windows are cut at a reduced scale (*--pixels*). The image
+border, where the backdrop was read, stays backdrop unless the key saw the person there.
+
+GrabCut's smoothness term can carry the person across a patch of backdrop that the person encloses, such
+as wall between an arm and the body, when the colour models hardly tell the patch apart. So each
+connected region that GrabCut adds to the key is kept only if, on average over its pixels, the person's
+colour model explains it better than the backdrop's by at least *--support* nats (the log of the ratio
+of the two models' densities). Dark hair passes; wall that the smoothness pulled in does not.
 
 Last, along the outline each pixel's coverage is estimated from the nearby person and backdrop colours:
 a pixel is person when at least half of it is. *--grow* dilates the result, for reference silhouettes
@@ -88,6 +95,11 @@ border is, rather than written as an empty or full mask.
 *--dark-reach* _FRACTION_
 	Dark pixels closer to the person than this fraction of the band start as probable person
 	(default 0.33); further out they start as probable backdrop.
+
+*--support* _NATS_
+	The mean log-likelihood ratio, person's colour model to backdrop's, that a region GrabCut adds to
+	the key must reach to stay (default 0). Higher values drop more of what GrabCut adds; a large
+	negative value keeps all of it.
 
 *--core* _PIXELS_
 	Depth inside the keyed person beyond which it is sure person, and the radius of the opening that

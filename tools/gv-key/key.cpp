@@ -167,6 +167,61 @@ void fill_small_holes(cv::Mat& mask, double fraction) {
   }
 }
 
+// One of grabCut's colour models: a mixture of five Gaussians in RGB, read from the row of weights,
+// means and covariances that cv::grabCut hands back.
+class ColourModel {
+public:
+  explicit ColourModel(const cv::Mat& model) {
+    const double* w = model.ptr<double>(0);
+    const double* m = w + 5;
+    const double* c = m + 15;
+    for (int k = 0; k < 5; ++k) {
+      if (w[k] <= 0) continue;
+      Eigen::Matrix3d cov;
+      for (int i = 0; i < 9; ++i) cov(i / 3, i % 3) = c[9 * k + i];
+      mean_.emplace_back(m[3 * k], m[3 * k + 1], m[3 * k + 2]);
+      inverse_.push_back(cov.inverse());
+      scale_.push_back(w[k] / std::sqrt(std::pow(2 * M_PI, 3) * cov.determinant()));
+    }
+  }
+  double log_density(const cv::Vec3b& p) const {
+    double sum = 0;
+    for (std::size_t k = 0; k < mean_.size(); ++k) {
+      Eigen::Vector3d d = Eigen::Vector3d(p[0], p[1], p[2]) - mean_[k];
+      sum += scale_[k] * std::exp(-0.5 * d.dot(inverse_[k] * d));
+    }
+    return std::log(sum + 1e-300);
+  }
+
+private:
+  std::vector<Eigen::Vector3d> mean_;
+  std::vector<Eigen::Matrix3d> inverse_;
+  std::vector<double> scale_;
+};
+
+// The smoothness term lets GrabCut carry the person across a patch of backdrop that it encloses (wall
+// between an arm and the body) when the colour models hardly tell that patch apart. Each connected
+// region GrabCut adds to the key stays only if the person's colour model explains it better than the
+// backdrop's, on average by at least `support` nats a pixel.
+void keep_supported(cv::Mat& cut, const cv::Mat& key, const cv::Mat& colour, const cv::Mat& fgd, const cv::Mat& bgd,
+                    double support) {
+  const ColourModel person(fgd), backdrop(bgd);
+  cv::Mat added = cut & ~key, regions;
+  int n = cv::connectedComponents(added, regions, 8, CV_32S);
+  std::vector<double> ratio(std::size_t(n), 0.0), count(std::size_t(n), 0.0);
+  for (int y = 0; y < cut.rows; ++y)
+    for (int x = 0; x < cut.cols; ++x)
+      if (int i = regions.at<int>(y, x); i > 0) {
+        const auto& p = colour.at<cv::Vec3b>(y, x);
+        ratio[std::size_t(i)] += person.log_density(p) - backdrop.log_density(p);
+        ++count[std::size_t(i)];
+      }
+  for (int y = 0; y < cut.rows; ++y)
+    for (int x = 0; x < cut.cols; ++x)
+      if (int i = regions.at<int>(y, x); i > 0 && ratio[std::size_t(i)] < support * count[std::size_t(i)])
+        cut.at<unsigned char>(y, x) = 0;
+}
+
 // GrabCut (Rother, Kolmogorov & Blake 2004) in a band around the keyed person. The key is sure where it
 // is far from its outline: deep inside the person, and beyond the band. Within the band the colour
 // models and the smoothness term decide, which recovers what the key cannot tell from the backdrop by
@@ -183,48 +238,53 @@ cv::Mat grabcut(const cv::Mat& image, const cv::Mat& person, const cv::Mat& labe
   int band = std::max(2, int(std::lround(o.band * box.height)));
   cv::Rect roi = cv::Rect(box.x - band - 2, box.y - band - 2, box.width + 2 * band + 4, box.height + 2 * band + 4) &
                  cv::Rect(0, 0, image.cols, image.rows);
+  // The colour models see the image through a tone curve that lifts the shadows, where camera noise is
+  // small in absolute terms and dark hair differs from a dark wall by a few levels only.
+  cv::Mat lut(1, 256, CV_8UC1), toned;
+  for (int i = 0; i < 256; ++i) lut.at<unsigned char>(i) = cv::saturate_cast<unsigned char>(255 * std::pow(i / 255.0, o.gamma));
+  cv::LUT(image(roi), lut, toned);
   cv::Mat inside, outside;
   cv::distanceTransform(body(roi), inside, cv::DIST_L2, 3);
   cv::distanceTransform(255 - body(roi), outside, cv::DIST_L2, 3);
   // Dark pixels close to the person start as probable person, so that its colour model holds the dark
   // parts (hair) the key gave to the wall; further out they start as probable wall, so that the wall
-  // enclosed between an arm and the body does not teach the person's model the wall's colour.
+  // enclosed between an arm and the body does not teach the person's model the wall's colour. The image
+  // border, where the backdrop was read, stays backdrop unless the key saw the person there.
   const float dark_reach = float(o.dark_reach * band);
+  const int margin = std::max(2, int(std::lround(o.border * std::min(image.cols, image.rows))));
+  auto edge = [&](int x, int y) { return x < margin || y < margin || x >= image.cols - margin || y >= image.rows - margin; };
   cv::Mat trimap(roi.size(), CV_8UC1);
   for (int y = 0; y < roi.height; ++y)
     for (int x = 0; x < roi.width; ++x) {
       unsigned char label = labels.at<unsigned char>(y + roi.y, x + roi.x), t;
       float out = outside.at<float>(y, x);
       if (inside.at<float>(y, x) > o.core) t = cv::GC_FGD;
-      else if (out > band) t = cv::GC_BGD;
-      else if (label == kPerson || (label == kDark && out <= dark_reach)) t = cv::GC_PR_FGD;
+      else if (out > band || (label != kPerson && edge(x + roi.x, y + roi.y))) t = cv::GC_BGD;
+      else if (label == kPerson) t = cv::GC_PR_FGD;
+      else if (label == kDark && out <= dark_reach) t = cv::GC_PR_FGD;
       else t = cv::GC_PR_BGD;
       trimap.at<unsigned char>(y, x) = t;
     }
   // The graph cut's cost grows with the window's area: large windows are cut at a reduced scale, and
   // the outline found there is brought back by linear interpolation.
   double scale = std::min(1.0, std::sqrt(o.pixels / roi.area()));
-  cv::Mat colour = image(roi), seeds = trimap;
+  cv::Mat colour = toned, seeds = trimap;
   if (scale < 1) {
     cv::Size size(std::max(1, int(std::lround(roi.width * scale))), std::max(1, int(std::lround(roi.height * scale))));
-    cv::resize(image(roi), colour, size, 0, 0, cv::INTER_AREA);
+    cv::resize(colour, colour, size, 0, 0, cv::INTER_AREA);
     cv::resize(trimap, seeds, size, 0, 0, cv::INTER_NEAREST);
   }
-  // The colour models see the image through a tone curve that lifts the shadows, where camera noise is
-  // small in absolute terms and dark hair differs from a dark wall by a few levels only.
-  cv::Mat lut(1, 256, CV_8UC1), toned;
-  for (int i = 0; i < 256; ++i) lut.at<unsigned char>(i) = cv::saturate_cast<unsigned char>(255 * std::pow(i / 255.0, o.gamma));
-  cv::LUT(colour, lut, toned);
   // grabCut seeds its colour models with k-means on OpenCV's per-thread generator: a fixed state makes
   // the mask the same whichever thread keys the image.
   cv::theRNG().state = 0x6776;
   cv::Mat bgd, fgd;
-  cv::grabCut(toned, seeds, cv::Rect(), bgd, fgd, o.iterations, cv::GC_INIT_WITH_MASK);
+  cv::grabCut(colour, seeds, cv::Rect(), bgd, fgd, o.iterations, cv::GC_INIT_WITH_MASK);
   cv::Mat cut = (seeds & 1) != 0;
   if (scale < 1) {
     cv::resize(cut, cut, roi.size(), 0, 0, cv::INTER_LINEAR);
     cut = cut >= 128;
   }
+  keep_supported(cut, person(roi), toned, fgd, bgd, o.support);
   cv::Mat out = cv::Mat::zeros(person.size(), CV_8UC1);
   cut.copyTo(out(roi));
   return out;

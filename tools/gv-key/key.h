@@ -12,7 +12,10 @@
 //    filled.
 // 4. GrabCut in a band around that person, seeded from the key as a trimap: deep inside the person is
 //    sure person, beyond the band sure backdrop, and in between the colour models and the smoothness
-//    term decide (dark hair against a dark wall, shaded clothes, grid lines the key attached).
+//    term decide (dark hair against a dark wall, shaded clothes, grid lines the key attached). The image
+//    border stays backdrop. Each region GrabCut adds to the key stays only if the person's colour model
+//    explains it better than the backdrop's by `support` nats a pixel on average, so that wall the
+//    smoothness term carried in (between an arm and the body) goes back to the backdrop.
 // 5. Along the outline each pixel's coverage is estimated from the local person and backdrop colours
 //    (α = (C−B)·(F−B)/|F−B|²); pixels with α ≥ 0.5 are person, like a renderer's half-coverage rule.
 // 6. Optionally the mask is grown by a few pixels, for silhouettes that are drawn outside the edge.
@@ -33,6 +36,7 @@ struct KeyOptions {
   int iterations = 4;          // GrabCut rounds in the band around the keyed person (0: none)
   double band = 0.08;          // that band's width, as a fraction of the person's height
   double dark_reach = 0.33;    // dark pixels this far into the band (fraction of its width) start as probable person
+  double support = 0;          // mean log-likelihood ratio (nats a pixel) a region GrabCut adds must reach
   double core = 3;             // depth in pixels beyond which the keyed person is sure person
   double gamma = 0.6;          // tone curve under which GrabCut compares colours (1: none)
   double pixels = 1e5;         // GrabCut windows larger than this many pixels are cut at a reduced scale

@@ -125,6 +125,10 @@ int main(int argc, char** argv) {
   app.add_option("--dark-reach", k.dark_reach, "Dark pixels this far into the band (fraction of its width) start as probable person")
       ->check(CLI::Range(0.0, 1.0))
       ->capture_default_str();
+  app.add_option("--support", k.support,
+                 "Mean log-likelihood ratio, person to backdrop, in nats a pixel, that a region GrabCut adds must reach")
+      ->check(CLI::Range(-20.0, 20.0))
+      ->capture_default_str();
   app.add_option("--core", k.core, "Depth in pixels beyond which the keyed person is sure person for GrabCut")
       ->check(CLI::Range(0.0, 50.0))
       ->capture_default_str();
