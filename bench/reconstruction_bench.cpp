@@ -14,6 +14,7 @@
 #include "bench/bench_rows.h"
 #include "formats/capture.h"
 #include "formats/mesh.h"
+#include "formats/voxel_volume.h"
 #include "libshared/parallel_for.h"
 #include "libshared/point_mesh_distance.h"
 #include "tools/gv-hull/visual_hull.h"
@@ -150,29 +151,41 @@ nlohmann::json scene(const gv::Capture& capture, const std::string& motion, int 
   return j;
 }
 
+// Rows NAME_wall and NAME_cpu of the quickest of three runs of f, as the peers' figures are: on a shared
+// machine the other work would otherwise dominate stages that take a fraction of a second.
+template <class F> void best_of(const std::string& name, F&& f) {
+  double wall = INFINITY, cpu = 0;
+  for (int run = 0; run < 3; ++run) {
+    Clock clock;
+    f();
+    if (clock.wall_seconds() < wall) wall = clock.wall_seconds(), cpu = clock.cpu_used();
+  }
+  row(name + "_wall", wall, "s");
+  row(name + "_cpu", cpu, "s");
+}
+
 int carve(const std::string& name, const std::string& dir, const std::string& motion, int frame, double voxel,
           const std::string& out) {
+  std::filesystem::create_directories(out);
   const gv::Capture capture(dir);
-  std::vector<cv::Mat> masks;
-  for (int c = 0; c < static_cast<int>(capture.rig().cameras.size()); ++c) masks.push_back(capture.mask(motion, c, frame));
+  std::vector<cv::Mat> masks(capture.rig().cameras.size());
+  best_of(name + "/hull_read_masks", [&] {
+    gv::parallel_for(masks.size(), [&](std::size_t c) { masks[c] = capture.mask(motion, static_cast<int>(c), frame); });
+  });
   gv::HullOptions options;
   options.voxel = voxel;
-  Clock hull_clock;
-  const gv::VoxelGrid hull = gv::visual_hull(capture.rig(), masks, options);
-  hull_clock.report(name + "/hull");
+  // The whole of visual_hull, which the peer's row is compared with, then its phases apart: the box
+  // from the silhouette cones, then the carve in that box.
+  gv::VoxelGrid hull;
+  best_of(name + "/hull", [&] { hull = gv::visual_hull(capture.rig(), masks, options); });
+  gv::HullOptions boxed = options;
+  best_of(name + "/hull_box", [&] { boxed.box = gv::silhouette_box(capture.rig(), masks, 0, true); });
+  best_of(name + "/hull_carve", [&] { gv::visual_hull(capture.rig(), masks, boxed); });
+  best_of(name + "/hull_write", [&] { gv::write_volume(gv::volume_from_grid(hull), out + "/hull.vdb"); });
   row(name + "/voxels", static_cast<double>(hull.value.size()), "");
   row(name + "/occupied", static_cast<double>(hull.occupied()), "");
-  // The best of three, as the peer's figure is: Marching Cubes alone takes a fraction of a second, which
-  // the other work on a shared machine would otherwise dominate.
   gv::TriangleSoup soup;
-  double mc_wall = INFINITY, mc_cpu = 0;
-  for (int run = 0; run < 3; ++run) {
-    Clock mc_clock;
-    soup = gv::marching_cubes(hull, 0.5f);
-    if (mc_clock.wall_seconds() < mc_wall) mc_wall = mc_clock.wall_seconds(), mc_cpu = Clock::cpu_seconds() - mc_clock.cpu;
-  }
-  row(name + "/marching_cubes_wall", mc_wall, "s");
-  row(name + "/marching_cubes_cpu", mc_cpu, "s");
+  best_of(name + "/marching_cubes", [&] { soup = gv::marching_cubes(hull, 0.5f); });
   // gv-mc's genus-0 repair of the same occupancy, which the peer does not do, timed apart.
   gv::VoxelGrid repaired = hull;
   Clock genus_clock;
@@ -182,7 +195,6 @@ int carve(const std::string& name, const std::string& dir, const std::string& mo
   const gv::Mesh mesh = gv::make_surface(soup, gv::SurfaceOptions{});
   surface_clock.report(name + "/surface");
   row(name + "/triangles", static_cast<double>(soup.triangles.size()), "");
-  std::filesystem::create_directories(out);
   write_npy(hull, out + "/occupancy.npy");
   std::ofstream(out + "/scene.json") << scene(capture, motion, frame, hull).dump(1) << "\n";
   return 0;

@@ -3,8 +3,6 @@
 #include "libshared/error.h"
 #include "libshared/parallel_for.h"
 
-#include <opencv2/imgproc.hpp>
-
 #include <algorithm>
 #include <cmath>
 
@@ -12,25 +10,34 @@ namespace gv {
 namespace {
 
 // One camera's silhouette with a summed-area table, so that "how much of this rectangle is person" costs
-// four look-ups whatever its size, and the camera's projection unrolled here (Camera::project's model,
-// inlined): the carving loops project tens of millions of points.
+// four look-ups whatever its size. The table covers only the bounding rectangle of the person's pixels
+// (beyond it the sums stop changing), and the mask is the caller's: a fresh page costs more here than the
+// arithmetic of its pixels. Then the camera's projection unrolled here (Camera::project's model,
+// inlined): the carving loops project tens of millions of points. A pinhole view (no distortion, K's
+// last row 0 0 1) projects with one 3×4 matrix P = K·[R | t], whose last row gives the depth.
 struct View {
   Eigen::Matrix3d R, K;
   Eigen::Vector3d t;
   Eigen::Matrix<double, 5, 1> dist;
   bool distorted;
+  bool pinhole;
+  Eigen::Matrix<double, 3, 4> P;
   int width, height;
-  cv::Mat inside; // 8-bit, 1 = person
-  cv::Mat sum;    // CV_32S, (h+1)×(w+1)
+  cv::Mat mask;            // 8-bit, >= 128 = person
+  int left, top, right, bottom; // the person's pixels lie in [left, right) × [top, bottom)
+  std::vector<int> sum;    // (right − left + 1) × (bottom − top + 1): person pixels above and left of each
 
   long count(int x0, int y0, int x1, int y1) const { // [x0, x1) × [y0, y1), inside the image
-    const int* top = sum.ptr<int>(y0);
-    const int* bottom = sum.ptr<int>(y1);
-    return bottom[x1] - top[x1] - bottom[x0] + top[x0];
+    const int stride = right - left + 1;
+    x0 = std::clamp(x0, left, right) - left, x1 = std::clamp(x1, left, right) - left;
+    const int* above = &sum[static_cast<std::size_t>(std::clamp(y0, top, bottom) - top) * stride];
+    const int* below = &sum[static_cast<std::size_t>(std::clamp(y1, top, bottom) - top) * stride];
+    return below[x1] - above[x1] - below[x0] + above[x0];
   }
-  bool person(int x, int y) const { return inside.ptr<unsigned char>(y)[x] != 0; }
+  bool person(int x, int y) const { return mask.ptr<unsigned char>(y)[x] >= 128; }
 
   Eigen::Vector3d to_camera(const Eigen::Vector3d& X) const { return R * X + t; }
+  Eigen::Vector3d homogeneous(const Eigen::Vector3d& X) const { return P.leftCols<3>() * X + P.col(3); }
   // The pixel of camera coordinates x (x.z() > 0).
   Eigen::Vector2d pixel(const Eigen::Vector3d& x) const {
     double u = x.x() / x.z(), v = x.y() / x.z();
@@ -53,9 +60,12 @@ enum class Vote { Reject, Accept, None, Mixed, NoAccept };
 // The bounding rectangle of the projected corners (one pixel larger, for lens curvature) contains the
 // projection of the box for the small cells it is used on. The corners' camera coordinates are the
 // lowest corner's plus the box's edges turned into the camera's frame.
+// A pinhole view walks the corners in homogeneous pixel coordinates instead.
 Vote box_vote(const View& v, const Eigen::AlignedBox3d& box, bool outside_rejects) {
-  const Eigen::Vector3d low = v.to_camera(box.min()), size = box.sizes();
-  const Eigen::Vector3d ex = v.R.col(0) * size.x(), ey = v.R.col(1) * size.y(), ez = v.R.col(2) * size.z();
+  const Eigen::Vector3d size = box.sizes();
+  const Eigen::Matrix3d M = v.pinhole ? Eigen::Matrix3d(v.P.leftCols<3>()) : v.R;
+  const Eigen::Vector3d low = v.pinhole ? v.homogeneous(box.min()) : v.to_camera(box.min());
+  const Eigen::Vector3d ex = M.col(0) * size.x(), ey = M.col(1) * size.y(), ez = M.col(2) * size.z();
   double x0 = 1e300, y0 = 1e300, x1 = -1e300, y1 = -1e300;
   int behind = 0;
   for (int i = 0; i < 8; ++i) {
@@ -67,7 +77,7 @@ Vote box_vote(const View& v, const Eigen::AlignedBox3d& box, bool outside_reject
       ++behind;
       continue;
     }
-    const Eigen::Vector2d p = v.pixel(corner);
+    const Eigen::Vector2d p = v.pinhole ? Eigen::Vector2d(corner.x() / corner.z(), corner.y() / corner.z()) : v.pixel(corner);
     x0 = std::min(x0, p.x()), x1 = std::max(x1, p.x());
     y0 = std::min(y0, p.y()), y1 = std::max(y1, p.y());
   }
@@ -90,11 +100,19 @@ Vote box_vote(const View& v, const Eigen::AlignedBox3d& box, bool outside_reject
 
 Vote point_vote(const View& v, const Eigen::Vector3d& X, bool outside_rejects) {
   const Vote outside = outside_rejects ? Vote::Reject : Vote::None;
-  const Eigen::Vector3d x = v.to_camera(X);
-  if (x.z() <= 1e-9) return outside;
-  const Eigen::Vector2d p = v.pixel(x);
-  // The pixel whose square holds p: lround's rounding (halves away from zero), without its library call.
-  const double px = p.x(), py = p.y();
+  double px, py;
+  if (v.pinhole) {
+    const Eigen::Vector3d q = v.homogeneous(X);
+    if (q.z() <= 1e-9) return outside;
+    px = q.x() / q.z(), py = q.y() / q.z();
+  } else {
+    const Eigen::Vector3d x = v.to_camera(X);
+    if (x.z() <= 1e-9) return outside;
+    const Eigen::Vector2d p = v.pixel(x);
+    px = p.x(), py = p.y();
+  }
+  // The pixel whose square holds (px, py): lround's rounding (halves away from zero), without its
+  // library call.
   if (!(px > -0.5 && py > -0.5 && px < v.width - 0.5 && py < v.height - 0.5)) return outside;
   const int ix = static_cast<int>(px), iy = static_cast<int>(py);
   return v.person(ix + (px - ix >= 0.5), iy + (py - iy >= 0.5)) ? Vote::Accept : Vote::Reject;
@@ -154,6 +172,33 @@ struct Carver {
   }
 };
 
+// The bounding rectangle of v's person pixels and the summed-area table over it.
+void summed_area(View& v) {
+  v.left = v.width, v.top = v.height, v.right = 0, v.bottom = 0;
+  for (int y = 0; y < v.height; ++y) {
+    const unsigned char* row = v.mask.ptr<unsigned char>(y);
+    int first = 0, last = v.width;
+    while (first < v.width && row[first] < 128) ++first;
+    if (first == v.width) continue;
+    while (row[last - 1] < 128) --last;
+    v.left = std::min(v.left, first), v.right = std::max(v.right, last);
+    v.top = std::min(v.top, y), v.bottom = y + 1;
+  }
+  if (v.right <= v.left) v.left = v.right = v.top = v.bottom = 0;
+  const int stride = v.right - v.left + 1;
+  v.sum.assign(static_cast<std::size_t>(stride) * (v.bottom - v.top + 1), 0);
+  for (int y = v.top; y < v.bottom; ++y) {
+    const unsigned char* row = v.mask.ptr<unsigned char>(y);
+    const int* above = &v.sum[static_cast<std::size_t>(y - v.top) * stride];
+    int* below = &v.sum[static_cast<std::size_t>(y - v.top + 1) * stride];
+    int run = 0;
+    for (int x = v.left; x < v.right; ++x) {
+      run += row[x] >= 128;
+      below[x - v.left + 1] = above[x - v.left + 1] + run;
+    }
+  }
+}
+
 Carver make_carver(const Rig& rig, const std::vector<cv::Mat>& masks, int min_views, bool outside_rejects) {
   const int n = static_cast<int>(rig.cameras.size());
   if (static_cast<int>(masks.size()) != n)
@@ -170,12 +215,15 @@ Carver make_carver(const Rig& rig, const std::vector<cv::Mat>& masks, int min_vi
       throw Error("", "camera " + c.name + ": mask is " + std::to_string(masks[i].cols) + "x" +
                           std::to_string(masks[i].rows) + ", the camera " + std::to_string(c.width) +
                           "x" + std::to_string(c.height));
-    View v{c.R, c.K, c.t, c.dist, c.has_distortion(), c.width, c.height, {}, {}};
-    cv::compare(masks[i], 128, v.inside, cv::CMP_GE);
-    v.inside /= 255;
-    cv::integral(v.inside, v.sum, CV_32S);
-    carver.views.push_back(std::move(v));
+    if (masks[i].type() != CV_8UC1) throw Error("", "camera " + c.name + ": mask is not 8-bit grey");
+    const bool distorted = c.has_distortion();
+    Eigen::Matrix<double, 3, 4> Rt;
+    Rt << c.R, c.t;
+    const bool pinhole = !distorted && c.K.row(2) == Eigen::RowVector3d(0, 0, 1);
+    carver.views.push_back(View{c.R, c.K, c.t, c.dist, distorted, pinhole, c.K * Rt, c.width, c.height,
+                                masks[i], 0, 0, 0, 0, {}});
   }
+  parallel_for(carver.views.size(), [&](std::size_t i) { summed_area(carver.views[i]); });
   return carver;
 }
 
@@ -248,25 +296,35 @@ VoxelGrid carve(const Carver& carver, const Eigen::AlignedBox3d& box, double vox
 }
 
 // The bounds of the cells of a 64³ division of `region` that some point of may be kept, one cell larger.
-// Cells are kept unless the views surely reject them: conservative, so thin limbs stay in.
+// Cells are kept unless the views surely reject them: conservative, so thin limbs stay in. The division
+// is walked coarse to fine: a cell that the views reject or keep whole decides all the finer cells in
+// it alike (each finer cell projects inside its coarser one's rectangle), so only the cells on the
+// cones' boundary are divided further, and the result is that of testing every one of the 64³ cells.
 Eigen::AlignedBox3d kept_bounds(const Carver& carver, const Eigen::AlignedBox3d& region) {
-  const int n = 64;
+  constexpr int n = 64, start = 4; // the walk begins at a 4³ division, one work item per cell
   const Eigen::Vector3d h = region.sizes() / n;
-  auto cell_min = [&](std::size_t i) {
-    return Eigen::Vector3d(region.min() + h.cwiseProduct(Eigen::Vector3d(static_cast<double>(i % n),
-                                                                         static_cast<double>((i / n) % n),
-                                                                         static_cast<double>(i / (n * n)))));
-  };
-  std::vector<unsigned char> kept(static_cast<std::size_t>(n) * n * n, 0);
-  // One row of cells per work item, so that a row shares its view order.
-  parallel_for(static_cast<std::size_t>(n) * n, [&](std::size_t r) {
+  auto cell_min = [&](const Eigen::Vector3i& i) { return Eigen::Vector3d(region.min() + h.cwiseProduct(i.cast<double>())); };
+  std::vector<Eigen::AlignedBox3d> kept(start * start * start);
+  parallel_for(kept.size(), [&](std::size_t item) {
     ViewOrder order(carver.views.size());
-    for (std::size_t i = r * n; i < (r + 1) * n; ++i)
-      kept[i] = carver.classify(Eigen::AlignedBox3d(cell_min(i), cell_min(i) + h), order) != 0;
+    Eigen::AlignedBox3d& box = kept[item];
+    // The cell of `size` finest cells at finest cell `first`.
+    auto walk = [&](auto&& self, const Eigen::Vector3i& first, int size) -> void {
+      const Eigen::Vector3d low = cell_min(first);
+      const int c = carver.classify(Eigen::AlignedBox3d(low, low + h * size), order);
+      if (c == 0) return;
+      if (c == 1 || size == 1) {
+        box.extend(low - h), box.extend(cell_min(first + Eigen::Vector3i::Constant(size - 1)) + 2 * h);
+        return;
+      }
+      const int half = size / 2;
+      for (int i = 0; i < 8; ++i) self(self, first + half * Eigen::Vector3i(i & 1, (i >> 1) & 1, (i >> 2) & 1), half);
+    };
+    const int i = static_cast<int>(item);
+    walk(walk, (n / start) * Eigen::Vector3i(i % start, (i / start) % start, i / (start * start)), n / start);
   });
   Eigen::AlignedBox3d box;
-  for (std::size_t i = 0; i < kept.size(); ++i)
-    if (kept[i]) box.extend(cell_min(i) - h), box.extend(cell_min(i) + 2 * h);
+  for (const auto& b : kept) box.extend(b);
   return box;
 }
 
