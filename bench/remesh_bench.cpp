@@ -9,10 +9,16 @@
 //       gv-sphmap's stage, so that only the colour is judged: the image coloured from every camera but
 //       CAMERA, seen through CAMERA and compared with its photograph over the true mask (PSNR, peak 1);
 //       and, for scale, the same with CAMERA among the colouring cameras.
+//   remesh_bench speed NAME SPHERE.ply SIZE [CAPTURE MOTION FRAME]
+//       gv-remesh's stage in process, phase by phase as the tool runs it (reading the mesh, the sphere
+//       locator, Eq. 3's relaxation, the resampling, decoding the frame's photographs, the colour from
+//       the cameras, the EXR write): wall and CPU (user + system, every thread) seconds of each, best of
+//       three runs.
 //   remesh_bench tips SIZE [GRID_STEP]
 //       for the first frame of every gv-synth motion (actor seed 1, skin at GRID_STEP metres, default
 //       gv-synth's 0.015), the distance of each limb tip of the true surface to the image's surface, mm.
 #include "formats/capture.h"
+#include "formats/geometry_image.h"
 #include "formats/mesh.h"
 #include "tests/remesh/synth_frame.h"
 #include "tools/gv-diff/diff.h"
@@ -23,11 +29,18 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include <sys/resource.h>
+#include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
+#include <map>
+#include <memory>
 #include <string>
+#include <type_traits>
+#include <utility>
 #include <vector>
 
 namespace {
@@ -40,6 +53,13 @@ double cpu_seconds() {
   rusage u{};
   getrusage(RUSAGE_SELF, &u);
   return static_cast<double>(u.ru_utime.tv_sec) + 1e-6 * static_cast<double>(u.ru_utime.tv_usec);
+}
+
+double cpu_and_system_seconds() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return static_cast<double>(u.ru_utime.tv_sec + u.ru_stime.tv_sec) +
+         1e-6 * static_cast<double>(u.ru_utime.tv_usec + u.ru_stime.tv_usec);
 }
 
 int accuracy(const std::vector<std::string>& a) {
@@ -89,6 +109,74 @@ int colour(const std::vector<std::string>& a) {
   return 0;
 }
 
+// Wall and CPU seconds of each phase, the smallest of the runs.
+class Phases {
+public:
+  template <class F> auto time(const std::string& name, F&& f) {
+    const double cpu = cpu_and_system_seconds();
+    const auto start = std::chrono::steady_clock::now();
+    auto finish = [&] {
+      const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      auto [it, fresh] = best_.try_emplace(name, wall, cpu_and_system_seconds() - cpu);
+      if (fresh) order_.push_back(name);
+      it->second.first = std::min(it->second.first, wall);
+      it->second.second = std::min(it->second.second, cpu_and_system_seconds() - cpu);
+    };
+    if constexpr (std::is_void_v<decltype(f())>) {
+      f();
+      finish();
+    } else {
+      auto result = f();
+      finish();
+      return result;
+    }
+  }
+  void print(const std::string& prefix) const {
+    double wall = 0, cpu = 0;
+    for (const auto& name : order_) {
+      const auto& [w, c] = best_.at(name);
+      row(prefix + "_" + name + "_seconds", w, "s");
+      row(prefix + "_" + name + "_cpu_seconds", c, "s");
+      wall += w;
+      cpu += c;
+    }
+    row(prefix + "_total_seconds", wall, "s");
+    row(prefix + "_total_cpu_seconds", cpu, "s");
+  }
+
+private:
+  std::map<std::string, std::pair<double, double>> best_;
+  std::vector<std::string> order_;
+};
+
+int speed(const std::vector<std::string>& a) {
+  const std::string& name = a[0];
+  gv::remesh::RemeshOptions options;
+  options.size = std::stoi(a[2]);
+  const bool colour = a.size() == 6;
+  const std::string output = std::filesystem::temp_directory_path() / ("remesh_bench_" + std::to_string(getpid()) + ".exr");
+  Phases phases;
+  std::size_t faces = 0;
+  for (int run = 0; run < 3; ++run) {
+    auto mesh = phases.time("read", [&] { return gv::remesh::read_spherical_mesh(a[1]); });
+    faces = mesh.faces.size();
+    auto locator = phases.time("index", [&] { return std::make_unique<gv::remesh::SphereLocator>(mesh.sphere, mesh.faces); });
+    auto direction = phases.time("relax", [&] { return gv::remesh::image_directions(mesh, *locator, options); });
+    auto image = phases.time("resample", [&] { return gv::remesh::resample(mesh, *locator, direction, options.size); });
+    if (colour) {
+      gv::Capture capture(a[3]);
+      const int frame = std::stoi(a[5]);
+      auto images = phases.time("images", [&] { return gv::remesh::camera_images(capture, a[4], frame); });
+      phases.time("colour", [&] { gv::remesh::colour_from_cameras(image, capture.rig().cameras, images); });
+    }
+    phases.time("write", [&] { gv::write_geometry_image(image, output); });
+  }
+  std::filesystem::remove(output);
+  row(name + "_faces", static_cast<double>(faces), "faces");
+  phases.print(name);
+  return 0;
+}
+
 int tips(const std::vector<std::string>& a) {
   gv::remesh::RemeshOptions options;
   options.size = std::stoi(a[0]);
@@ -116,6 +204,7 @@ int main(int argc, char** argv) {
   try {
     if (args.size() == 6 && args[0] == "accuracy") return accuracy({args.begin() + 1, args.end()});
     if (args.size() == 7 && args[0] == "colour") return colour({args.begin() + 1, args.end()});
+    if ((args.size() == 4 || args.size() == 7) && args[0] == "speed") return speed({args.begin() + 1, args.end()});
     if ((args.size() == 2 || args.size() == 3) && args[0] == "tips") return tips({args.begin() + 1, args.end()});
   } catch (const std::exception& e) {
     std::cerr << "remesh_bench: " << e.what() << "\n";
@@ -123,6 +212,7 @@ int main(int argc, char** argv) {
   }
   std::cerr << "usage: remesh_bench accuracy NAME REFERENCE SPHERE.ply SIZE ITERATIONS\n"
                "       remesh_bench colour NAME CAPTURE MOTION FRAME CAMERA SIZE\n"
+               "       remesh_bench speed NAME SPHERE.ply SIZE [CAPTURE MOTION FRAME]\n"
                "       remesh_bench tips SIZE [GRID_STEP]\n";
   return 2;
 }

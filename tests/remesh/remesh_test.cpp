@@ -1,5 +1,6 @@
 // gv-remesh's library: point location against a scan, exact resampling of a mesh with an analytic
 // spherical map, the border identities after every step, relaxation without folds, and the merged mesh.
+#include "formats/mesh.h"
 #include "libshared/octahedral.h"
 #include "tools/gv-remesh/colour_fill.h"
 #include "tools/gv-remesh/octahedral_grid.h"
@@ -256,6 +257,57 @@ TEST(FillUnseen, SmoothInsideAHole) {
 TEST(SphericalMesh, RefusesAMeshWithoutSphere) {
   Mesh mesh;
   EXPECT_THROW(spherical_mesh(mesh, "x.ply", false), std::runtime_error);
+}
+
+// The ellipsoid as gv-sphmap would write it, with `drop` faces left out (an open surface).
+std::string write_ellipsoid(const std::string& name, std::size_t drop) {
+  SphericalMesh m = ellipsoid(9);
+  Mesh mesh;
+  OpenMesh::VPropHandleT<OpenMesh::Vec3d> sphere;
+  mesh.add_property(sphere, kSphereProperty);
+  mesh.property(sphere).set_persistent(true);
+  for (std::size_t v = 0; v < m.position.size(); ++v) {
+    auto h = mesh.add_vertex(Mesh::Point(m.position[v].x(), m.position[v].y(), m.position[v].z()));
+    mesh.property(sphere, h) = OpenMesh::Vec3d(m.sphere[v].x(), m.sphere[v].y(), m.sphere[v].z());
+    Eigen::Vector3f c = (255 * m.colour[v]).array().round();
+    mesh.set_color(h, Mesh::Color(static_cast<unsigned char>(c.x()), static_cast<unsigned char>(c.y()),
+                                  static_cast<unsigned char>(c.z())));
+  }
+  for (std::size_t f = drop; f < m.faces.size(); ++f)
+    mesh.add_face(Mesh::VertexHandle(m.faces[f][0]), Mesh::VertexHandle(m.faces[f][1]), Mesh::VertexHandle(m.faces[f][2]));
+  mesh.update_normals();
+  const std::string path = ::testing::TempDir() + name;
+  write_mesh(mesh, path);
+  return path;
+}
+
+TEST(ReadSphericalMesh, AgreesWithReadMesh) {
+  const std::string path = write_ellipsoid("remesh_read.ply", 0);
+  SphericalMesh fast = read_spherical_mesh(path);
+  SphericalMesh slow = spherical_mesh(read_mesh(path), path, true);
+  EXPECT_EQ(fast.position, slow.position);
+  EXPECT_EQ(fast.sphere, slow.sphere);
+  EXPECT_EQ(fast.normal, slow.normal);
+  EXPECT_EQ(fast.colour, slow.colour);
+  EXPECT_EQ(fast.faces, slow.faces);
+  EXPECT_FALSE(fast.colour.empty());
+}
+
+TEST(ReadSphericalMesh, RefusesAnOpenSurfaceAsReadMeshDoes) {
+  const std::string path = write_ellipsoid("remesh_open.ply", 2);
+  std::string fast, slow;
+  try {
+    read_spherical_mesh(path);
+  } catch (const std::exception& e) {
+    fast = e.what();
+  }
+  try {
+    spherical_mesh(read_mesh(path), path, true);
+  } catch (const std::exception& e) {
+    slow = e.what();
+  }
+  EXPECT_FALSE(slow.empty());
+  EXPECT_EQ(fast, slow);
 }
 
 } // namespace

@@ -24,22 +24,21 @@ int run(const Options& o) {
   if (o.output.empty() && o.ply.empty()) throw gv::UsageError("nothing to write: give -o or --ply");
   if (!o.capture.empty() && (o.motion.empty() || o.frame < 0))
     throw gv::UsageError("--capture needs --motion and --frame");
-  gv::MeshContents contents;
   gv::remesh::SphericalMesh mesh;
   {
     gv::Timer timer("read");
-    mesh = gv::remesh::spherical_mesh(gv::read_mesh(o.input, &contents), o.input, contents.colours);
+    mesh = gv::remesh::read_spherical_mesh(o.input);
   }
   gv::GeometryImage image = gv::remesh::remesh(mesh, o.remesh);
   auto& s = gv::stats();
   if (!o.capture.empty()) {
-    gv::Timer timer("colour");
+    gv::Timer timer("images");
     gv::Capture capture(o.capture);
     const auto& cameras = capture.rig().cameras;
     int exclude = o.exclude_camera.empty() ? -1 : capture.rig().index(o.exclude_camera, o.capture);
-    std::vector<cv::Mat> images;
-    for (int c = 0; c < static_cast<int>(cameras.size()); ++c)
-      images.push_back(c == exclude ? cv::Mat() : capture.image(o.motion, c, o.frame));
+    std::vector<cv::Mat> images = gv::remesh::camera_images(capture, o.motion, o.frame, exclude);
+    timer.stop();
+    gv::Timer colour_timer("colour");
     long seen = gv::remesh::colour_from_cameras(image, cameras, images, exclude);
     s["pixels_seen"] = seen;
   }

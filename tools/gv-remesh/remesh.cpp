@@ -1,5 +1,6 @@
 #include "tools/gv-remesh/remesh.h"
 
+#include "formats/mesh.h"
 #include "libshared/error.h"
 #include "libshared/octahedral.h"
 #include "libshared/parallel_for.h"
@@ -10,7 +11,9 @@
 
 #include <Eigen/Geometry>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <numbers>
 
 namespace gv::remesh {
@@ -47,32 +50,8 @@ std::vector<Eigen::Vector3d> pixel_directions(const OctahedralGrid& grid, const 
   return out;
 }
 
-} // namespace
-
-SphericalMesh spherical_mesh(const Mesh& mesh, const std::string& path, bool colours) {
-  OpenMesh::VPropHandleT<OpenMesh::Vec3d> handle;
-  if (!mesh.get_property_handle(handle, kSphereProperty))
-    throw Error(path, "no \"sphere\" property (make it with gv-sphmap)");
-  SphericalMesh m;
-  for (auto v : mesh.vertices()) {
-    Eigen::Vector3d s = vec(mesh.property(handle, v));
-    if (!s.allFinite() || std::abs(s.norm() - 1) > 1e-3)
-      throw Error(path, "sphere direction of vertex " + std::to_string(v.idx()) + " is not a unit vector");
-    m.sphere.push_back(s.normalized());
-    m.position.push_back(vec(mesh.point(v)));
-    Eigen::Vector3d n = vec(mesh.normal(v));
-    m.normal.push_back(n.allFinite() && n.norm() > 0 ? n.normalized() : Eigen::Vector3d::Zero());
-    if (colours) {
-      auto c = mesh.color(v);
-      m.colour.emplace_back(c[0] / 255.0f, c[1] / 255.0f, c[2] / 255.0f);
-    }
-  }
-  for (auto f : mesh.faces()) {
-    std::array<int, 3> t{};
-    int k = 0;
-    for (auto v : mesh.fv_range(f)) t[static_cast<std::size_t>(k++)] = v.idx();
-    m.faces.push_back(t);
-  }
+// The checks of spherical_mesh after the arrays are filled: faces, folds and the total area.
+void check_embedding(const SphericalMesh& m, const std::string& path) {
   if (m.faces.empty()) throw Error(path, "no faces");
   long folded = 0;
   double area = 0;
@@ -87,6 +66,90 @@ SphericalMesh spherical_mesh(const Mesh& mesh, const std::string& path, bool col
   if (std::abs(area / (4 * std::numbers::pi) - 1) > 1e-3)
     throw Error(path, "the \"sphere\" property covers the sphere " + std::to_string(area / (4 * std::numbers::pi)) +
                           " times, not once");
+}
+
+Eigen::Vector3d unit_sphere_direction(const OpenMesh::Vec3d& p, std::size_t v, const std::string& path) {
+  Eigen::Vector3d s = vec(p);
+  if (!s.allFinite() || std::abs(s.norm() - 1) > 1e-3)
+    throw Error(path, "sphere direction of vertex " + std::to_string(v) + " is not a unit vector");
+  return s.normalized();
+}
+
+Eigen::Vector3d unit_normal(const OpenMesh::Vec3d& p) {
+  Eigen::Vector3d n = vec(p);
+  return n.allFinite() && n.norm() > 0 ? n.normalized() : Eigen::Vector3d::Zero();
+}
+
+// Every directed edge once and its reverse present: a closed surface, consistently oriented, without
+// edges of three or more faces. With an embedding on the sphere (check_embedding) that is a sphere,
+// which read_mesh would hold too.
+bool closed_and_oriented(std::size_t vertices, const std::vector<std::array<int, 3>>& faces) {
+  std::vector<std::uint32_t> start(vertices + 1, 0), head(3 * faces.size());
+  for (const auto& t : faces)
+    for (int v : t) ++start[static_cast<std::size_t>(v) + 1];
+  for (std::size_t v = 0; v < vertices; ++v) start[v + 1] += start[v];
+  std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
+  for (const auto& t : faces)
+    for (int k = 0; k < 3; ++k) head[fill[static_cast<std::size_t>(t[k])]++] = static_cast<std::uint32_t>(t[(k + 1) % 3]);
+  for (std::size_t v = 0; v < vertices; ++v) {
+    std::sort(head.begin() + start[v], head.begin() + start[v + 1]);
+    if (std::adjacent_find(head.begin() + start[v], head.begin() + start[v + 1]) != head.begin() + start[v + 1]) return false;
+  }
+  for (std::size_t v = 0; v < vertices; ++v)
+    for (std::uint32_t i = start[v]; i < start[v + 1]; ++i) {
+      const std::uint32_t w = head[i];
+      if (!std::binary_search(head.begin() + start[w], head.begin() + start[w + 1], static_cast<std::uint32_t>(v))) return false;
+    }
+  return true;
+}
+
+} // namespace
+
+SphericalMesh spherical_mesh(const Mesh& mesh, const std::string& path, bool colours) {
+  OpenMesh::VPropHandleT<OpenMesh::Vec3d> handle;
+  if (!mesh.get_property_handle(handle, kSphereProperty))
+    throw Error(path, "no \"sphere\" property (make it with gv-sphmap)");
+  SphericalMesh m;
+  for (auto v : mesh.vertices()) {
+    m.sphere.push_back(unit_sphere_direction(mesh.property(handle, v), static_cast<std::size_t>(v.idx()), path));
+    m.position.push_back(vec(mesh.point(v)));
+    m.normal.push_back(unit_normal(mesh.normal(v)));
+    if (colours) {
+      auto c = mesh.color(v);
+      m.colour.emplace_back(c[0] / 255.0f, c[1] / 255.0f, c[2] / 255.0f);
+    }
+  }
+  for (auto f : mesh.faces()) {
+    std::array<int, 3> t{};
+    int k = 0;
+    for (auto v : mesh.fv_range(f)) t[static_cast<std::size_t>(k++)] = v.idx();
+    m.faces.push_back(t);
+  }
+  check_embedding(m, path);
+  return m;
+}
+
+SphericalMesh read_spherical_mesh(const std::string& path) {
+  RawMesh raw = read_raw_mesh(path);
+  if (raw.sphere.empty() || raw.normals.empty() || !closed_and_oriented(raw.points.size(), raw.faces)) {
+    MeshContents contents;
+    Mesh mesh = read_mesh(path, &contents);
+    return spherical_mesh(mesh, path, contents.colours);
+  }
+  SphericalMesh m;
+  const std::size_t V = raw.points.size();
+  m.sphere.resize(V);
+  m.position.resize(V);
+  m.normal.resize(V);
+  for (std::size_t v = 0; v < V; ++v) {
+    m.sphere[v] = unit_sphere_direction(raw.sphere[v], v, path);
+    m.position[v] = vec(raw.points[v]);
+    m.normal[v] = unit_normal(raw.normals[v]);
+  }
+  m.colour.reserve(raw.colours.size());
+  for (const auto& c : raw.colours) m.colour.emplace_back(c[0] / 255.0f, c[1] / 255.0f, c[2] / 255.0f);
+  m.faces = std::move(raw.faces);
+  check_embedding(m, path);
   return m;
 }
 
@@ -97,39 +160,37 @@ bool valid_size(int N) {
   return false;
 }
 
-GeometryImage remesh(const SphericalMesh& mesh, const RemeshOptions& options) {
+std::vector<Eigen::Vector3d> image_directions(const SphericalMesh& mesh, const SphereLocator& locator,
+                                              const RemeshOptions& options) {
   const int N = options.size;
-  Timer index_timer("index");
-  SphereLocator locator(mesh.sphere, mesh.faces);
-  index_timer.stop();
-
   std::vector<Eigen::Vector3d> direction(static_cast<std::size_t>(N) * N);
-  if (options.relax_iterations > 0) {
-    Timer timer("relax");
-    const RelaxOptions relax{options.relax_iterations, options.relax_step};
-    std::vector<double> density = spherical_density(mesh.sphere, mesh.faces);
-    for (auto& d : density) d = std::pow(d, options.density_power);
-    OctahedralGrid grid = octahedral_grid(N == 255 ? 257 : N);
-    auto relaxed = relax_coarse_to_fine(grid, locator, mesh.faces, density, relax);
-    if (N == 255) {
-      // The 255 grid is an octahedral grid too (127 cells a side per quadrant), with its own density:
-      // started from the relaxed 257 grid, it is relaxed once more on its own vertices.
-      OctahedralGrid grid255 = octahedral_grid(255);
-      auto at_pixel = pixel_directions(grid, relaxed, 255);
-      std::vector<Eigen::Vector3d> start(static_cast<std::size_t>(grid255.vertices()));
-      for (int v = 0; v < grid255.vertices(); ++v)
-        start[static_cast<std::size_t>(v)] = at_pixel[static_cast<std::size_t>(grid255.pixel[static_cast<std::size_t>(v)])];
-      relaxed = relax_grid(grid255, std::move(start), locator, mesh.faces, density, relax);
-      grid = std::move(grid255);
-    }
-    for (std::size_t i = 0; i < direction.size(); ++i)
-      direction[i] = relaxed[static_cast<std::size_t>(grid.vertex_of[i])];
-  } else {
+  if (options.relax_iterations <= 0) {
     for (int r = 0; r < N; ++r)
       for (int c = 0; c < N; ++c) direction[static_cast<std::size_t>(r) * N + c] = octahedral_direction(r, c, N);
+    return direction;
   }
+  const RelaxOptions relax{options.relax_iterations, options.relax_step};
+  std::vector<double> density = spherical_density(mesh.sphere, mesh.faces);
+  for (auto& d : density) d = std::pow(d, options.density_power);
+  OctahedralGrid grid = octahedral_grid(N == 255 ? 257 : N);
+  auto relaxed = relax_coarse_to_fine(grid, locator, mesh.faces, density, relax);
+  if (N == 255) {
+    // The 255 grid is an octahedral grid too (127 cells a side per quadrant), with its own density:
+    // started from the relaxed 257 grid, it is relaxed once more on its own vertices.
+    OctahedralGrid grid255 = octahedral_grid(255);
+    auto at_pixel = pixel_directions(grid, relaxed, 255);
+    std::vector<Eigen::Vector3d> start(static_cast<std::size_t>(grid255.vertices()));
+    for (int v = 0; v < grid255.vertices(); ++v)
+      start[static_cast<std::size_t>(v)] = at_pixel[static_cast<std::size_t>(grid255.pixel[static_cast<std::size_t>(v)])];
+    relaxed = relax_grid(grid255, std::move(start), locator, mesh.faces, density, relax);
+    grid = std::move(grid255);
+  }
+  for (std::size_t i = 0; i < direction.size(); ++i) direction[i] = relaxed[static_cast<std::size_t>(grid.vertex_of[i])];
+  return direction;
+}
 
-  Timer timer("resample");
+GeometryImage resample(const SphericalMesh& mesh, const SphereLocator& locator,
+                       const std::vector<Eigen::Vector3d>& direction, int N) {
   GeometryImage image;
   image.size = N;
   const std::size_t pixels = static_cast<std::size_t>(N) * N;
@@ -159,6 +220,17 @@ GeometryImage remesh(const SphericalMesh& mesh, const RemeshOptions& options) {
   mirror_sync(image.normal, N);
   if (!image.colour.empty()) mirror_sync(image.colour, N);
   return image;
+}
+
+GeometryImage remesh(const SphericalMesh& mesh, const RemeshOptions& options) {
+  Timer index_timer("index");
+  SphereLocator locator(mesh.sphere, mesh.faces);
+  index_timer.stop();
+  Timer relax_timer("relax");
+  std::vector<Eigen::Vector3d> direction = image_directions(mesh, locator, options);
+  relax_timer.stop();
+  Timer timer("resample");
+  return resample(mesh, locator, direction, options.size);
 }
 
 Mesh geometry_image_mesh(const GeometryImage& image) {

@@ -4,6 +4,7 @@
 // geometry image (libshared/octahedral.h).
 #include "formats/geometry_image.h"
 #include "libshared/mesh.h"
+#include "tools/gv-remesh/sphere_locator.h"
 
 #include <Eigen/Core>
 
@@ -26,6 +27,12 @@ struct SphericalMesh {
 // total spherical area other than 4π).
 SphericalMesh spherical_mesh(const Mesh& mesh, const std::string& path, bool colours);
 
+// The same arrays straight from a mesh file, colours when it has them. A closed, consistently oriented
+// face list with normals and the "sphere" property (what gv-sphmap writes) is taken without building an
+// OpenMesh mesh, which costs more than the rest of the reading; any other file goes through read_mesh
+// and spherical_mesh, so that it is refused with the same reasons.
+SphericalMesh read_spherical_mesh(const std::string& path);
+
 struct RemeshOptions {
   int size = 257;            // N: 2^k + 1, or 255 (sampled through the relaxed 257² grid)
   int relax_iterations = 10; // Eq. 3 iterations at each level of the coarse-to-fine schedule
@@ -40,6 +47,16 @@ struct RemeshOptions {
 
 // True for the sizes gv-remesh makes: 2^k + 1 (3 … 4097) and 255.
 bool valid_size(int N);
+
+// The unit direction of every pixel of the N×N image (N = options.size): the regular octahedral grid,
+// relaxed towards the mesh's density when options.relax_iterations > 0.
+std::vector<Eigen::Vector3d> image_directions(const SphericalMesh& mesh, const SphereLocator& locator,
+                                              const RemeshOptions& options);
+
+// The geometry image sampled at the given directions (N·N, row by row): at each pixel the position,
+// normal and colour interpolated barycentrically in the mesh triangle that holds its direction.
+GeometryImage resample(const SphericalMesh& mesh, const SphereLocator& locator,
+                       const std::vector<Eigen::Vector3d>& direction, int N);
 
 // The geometry image: at each pixel the position, normal and colour (when the mesh has colours)
 // interpolated barycentrically in the mesh triangle that holds the pixel's relaxed direction. Border

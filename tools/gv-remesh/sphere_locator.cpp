@@ -35,7 +35,15 @@ SphereLocator::SphereLocator(const std::vector<Eigen::Vector3d>& sphere, const s
   // behind the face's plane spans more than 35.26°: only such large triangles take a whole face.
   const double small_span = std::cos(35.0 * 3.14159265358979323846 / 180.0);
   const double slack = 1e-7;
-  std::vector<std::vector<std::uint32_t>> lists(6 * per_face);
+  // Each triangle's box of cells on each cube face it reaches; the lists are filled in two passes over
+  // the boxes (count, then place), in the order of the faces, so that a cell lists its triangles in
+  // increasing order without a list per cell.
+  struct Box {
+    std::uint32_t f;
+    int face, lo[2], hi[2];
+  };
+  std::vector<Box> boxes;
+  boxes.reserve(faces.size() * 3 / 2);
   for (std::size_t f = 0; f < faces.size(); ++f) {
     const auto& t = faces[f];
     const Eigen::Vector3d a = sphere[t[0]], b = sphere[t[1]], c = sphere[t[2]];
@@ -44,30 +52,34 @@ SphereLocator::SphereLocator(const std::vector<Eigen::Vector3d>& sphere, const s
       const int k = face / 2;
       const double sign = face % 2 ? -1.0 : 1.0;
       const double da = sign * a[k], db = sign * b[k], dc = sign * c[k];
-      int lo[2] = {0, 0}, hi[2] = {cells_ - 1, cells_ - 1};
+      Box box{static_cast<std::uint32_t>(f), face, {0, 0}, {cells_ - 1, cells_ - 1}};
       if (da > 0 && db > 0 && dc > 0) {
         Eigen::Vector2d pa = gnomonic(a, face), pb = gnomonic(b, face), pc = gnomonic(c, face);
         Eigen::Vector2d bl = pa.cwiseMin(pb).cwiseMin(pc).array() - slack;
         Eigen::Vector2d tr = pa.cwiseMax(pb).cwiseMax(pc).array() + slack;
         if (bl.x() > 1 || bl.y() > 1 || tr.x() < -1 || tr.y() < -1) continue;
         for (int j = 0; j < 2; ++j) {
-          lo[j] = std::clamp(static_cast<int>(std::floor((bl[j] + 1) * 0.5 * cells_)), 0, cells_ - 1);
-          hi[j] = std::clamp(static_cast<int>(std::floor((tr[j] + 1) * 0.5 * cells_)), 0, cells_ - 1);
+          box.lo[j] = std::clamp(static_cast<int>(std::floor((bl[j] + 1) * 0.5 * cells_)), 0, cells_ - 1);
+          box.hi[j] = std::clamp(static_cast<int>(std::floor((tr[j] + 1) * 0.5 * cells_)), 0, cells_ - 1);
         }
       } else if (da <= 0 && db <= 0 && dc <= 0) {
         continue; // the triangle lies in the hemisphere behind the face
       } else if (span > small_span) {
         continue;
       }
-      for (int i = lo[0]; i <= hi[0]; ++i)
-        for (int j = lo[1]; j <= hi[1]; ++j)
-          lists[face * per_face + static_cast<std::size_t>(i) * cells_ + j].push_back(static_cast<std::uint32_t>(f));
+      boxes.push_back(box);
     }
   }
-  start_.assign(lists.size() + 1, 0);
-  for (std::size_t i = 0; i < lists.size(); ++i) start_[i + 1] = start_[i] + static_cast<std::uint32_t>(lists[i].size());
-  items_.reserve(start_.back());
-  for (const auto& list : lists) items_.insert(items_.end(), list.begin(), list.end());
+  start_.assign(6 * per_face + 1, 0);
+  auto each_cell = [&](const Box& box, auto&& f) {
+    for (int i = box.lo[0]; i <= box.hi[0]; ++i)
+      for (int j = box.lo[1]; j <= box.hi[1]; ++j) f(box.face * per_face + static_cast<std::size_t>(i) * cells_ + j);
+  };
+  for (const Box& box : boxes) each_cell(box, [&](std::size_t cell) { ++start_[cell + 1]; });
+  for (std::size_t i = 0; i + 1 < start_.size(); ++i) start_[i + 1] += start_[i];
+  items_.resize(start_.back());
+  std::vector<std::uint32_t> next(start_.begin(), start_.end() - 1);
+  for (const Box& box : boxes) each_cell(box, [&](std::size_t cell) { items_[next[cell]++] = box.f; });
 }
 
 std::size_t SphereLocator::cell(const Eigen::Vector3d& d) const {
