@@ -33,9 +33,20 @@ std::string read_file(const std::string& path) {
   if (fs::is_directory(path, ec)) throw Error(path, "is a directory, not a mesh file");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw Error(path, std::string("cannot open: ") + std::strerror(errno));
-  std::ostringstream bytes;
-  bytes << in.rdbuf();
-  std::string data = bytes.str();
+  // One read into a buffer of the file's size: a stringstream would copy a large mesh twice.
+  std::string data;
+  in.seekg(0, std::ios::end);
+  const std::streamoff size = in.tellg();
+  in.seekg(0, std::ios::beg);
+  if (size > 0) {
+    data.resize(static_cast<std::size_t>(size));
+    in.read(data.data(), size);
+    data.resize(static_cast<std::size_t>(in.gcount()));
+  } else {
+    std::ostringstream bytes; // a pipe or a special file has no size to ask for
+    bytes << in.rdbuf();
+    data = bytes.str();
+  }
   if (data.empty()) throw Error(path, "empty file");
   return data;
 }
@@ -321,6 +332,7 @@ RawMesh read_ply(const std::string& path, const std::string& data) {
     if (is_face && index_property < 0) index_property = element.find("vertex_index");
     if (is_face && (index_property < 0 || !element.properties[index_property].list))
       throw Error(path, "face element has no vertex_indices list");
+    if (is_face) mesh.faces.reserve(element.count);
     if (is_vertex) {
       mesh.points.resize(element.count);
       if (n[0] >= 0) mesh.normals.resize(element.count);
