@@ -28,8 +28,9 @@ That key then seeds GrabCut (Rother, Kolmogorov and Blake) as a trimap: the keye
 backdrop, and in the band a colour model of each side and a smoothness term decide. This recovers what
 the key cannot tell from the backdrop by brightness or chroma alone, such as dark hair against a dark
 wall or clothes shaded towards the floor's colour, and drops thin wall structures the key attached to
-the person. Dark pixels within *--dark-reach* of the band's width start as probable person, so that the
-person's colour model holds its dark parts; the colour models compare colours under a tone curve
+the person. Dark pixels within *--dark-reach* of the band's width (by default the whole band) start as
+probable person, so that the person's colour model holds its dark parts, such as hair that the key gave
+to a dark wall; the colour models compare colours under a tone curve
 (*--gamma*) that lifts the shadows. Large windows are cut at a reduced scale (*--pixels*). The image
 border, where the backdrop was read, stays backdrop unless the key saw the person there.
 
@@ -37,7 +38,8 @@ GrabCut's smoothness term can carry the person across a patch of backdrop that t
 as wall between an arm and the body, when the colour models hardly tell the patch apart. So each
 connected region that GrabCut adds to the key is kept only if, on average over its pixels, the person's
 colour model explains it better than the backdrop's by at least *--support* nats (the log of the ratio
-of the two models' densities). Dark hair passes; wall that the smoothness pulled in does not.
+of the two models' densities; the default 0.5 asks for a ratio of about 1.6). Dark hair passes; wall
+that the smoothness pulled in does not.
 
 Last, along the outline each pixel's coverage is estimated from the nearby person and backdrop colours:
 a pixel is person when at least half of it is. *--grow* dilates the result, for reference silhouettes
@@ -94,11 +96,11 @@ border is, rather than written as an empty or full mask.
 
 *--dark-reach* _FRACTION_
 	Dark pixels closer to the person than this fraction of the band start as probable person
-	(default 0.33); further out they start as probable backdrop.
+	(default 1, the whole band); further out they start as probable backdrop.
 
 *--support* _NATS_
 	The mean log-likelihood ratio, person's colour model to backdrop's, that a region GrabCut adds to
-	the key must reach to stay (default 0). Higher values drop more of what GrabCut adds; a large
+	the key must reach to stay (default 0.5). Higher values drop more of what GrabCut adds; a large
 	negative value keeps all of it.
 
 *--core* _PIXELS_
@@ -110,7 +112,8 @@ border is, rather than written as an empty or full mask.
 
 *--pixels* _N_
 	GrabCut windows larger than this many pixels are cut at a reduced scale and the outline is
-	interpolated back (default 100000); larger values are slower and a little sharper.
+	interpolated back (default 150000); larger values are slower and a little sharper (at 100000 a
+	1024×768 view keys in about a quarter less time, and thin dark hair is lost more often).
 
 *--grow* _PIXELS_
 	Dilate the final mask by this radius (default 0).

@@ -247,9 +247,9 @@ cv::Mat grabcut(const cv::Mat& image, const cv::Mat& person, const cv::Mat& labe
   cv::distanceTransform(body(roi), inside, cv::DIST_L2, 3);
   cv::distanceTransform(255 - body(roi), outside, cv::DIST_L2, 3);
   // Dark pixels close to the person start as probable person, so that its colour model holds the dark
-  // parts (hair) the key gave to the wall; further out they start as probable wall, so that the wall
-  // enclosed between an arm and the body does not teach the person's model the wall's colour. The image
-  // border, where the backdrop was read, stays backdrop unless the key saw the person there.
+  // parts (hair) the key gave to the wall; the wall that this lets in is dropped again by
+  // keep_supported. The image border, where the backdrop was read, stays backdrop unless the key saw
+  // the person there.
   const float dark_reach = float(o.dark_reach * band);
   const int margin = std::max(2, int(std::lround(o.border * std::min(image.cols, image.rows))));
   auto edge = [&](int x, int y) { return x < margin || y < margin || x >= image.cols - margin || y >= image.rows - margin; };

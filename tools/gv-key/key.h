@@ -35,11 +35,11 @@ struct KeyOptions {
   double holes = 0.002;        // holes smaller than this fraction of the image are filled
   int iterations = 4;          // GrabCut rounds in the band around the keyed person (0: none)
   double band = 0.08;          // that band's width, as a fraction of the person's height
-  double dark_reach = 0.33;    // dark pixels this far into the band (fraction of its width) start as probable person
-  double support = 0;          // mean log-likelihood ratio (nats a pixel) a region GrabCut adds must reach
+  double dark_reach = 1;       // dark pixels this far into the band (fraction of its width) start as probable person
+  double support = 0.5;        // mean log-likelihood ratio (nats a pixel) a region GrabCut adds must reach
   double core = 3;             // depth in pixels beyond which the keyed person is sure person
   double gamma = 0.6;          // tone curve under which GrabCut compares colours (1: none)
-  double pixels = 1e5;         // GrabCut windows larger than this many pixels are cut at a reduced scale
+  double pixels = 1.5e5;       // GrabCut windows larger than this many pixels are cut at a reduced scale
   int grow = 0;                // radius in pixels by which the final mask is dilated
   bool refine = true;          // the coverage estimate along the outline
 };
