@@ -13,9 +13,12 @@
 #include <GLFW/glfw3.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <utility>
 
 namespace {
 
@@ -121,6 +124,32 @@ TEST(Renderer, ShowsTheNearSideWhateverTheClipsOrientation) {
     const std::uint8_t* p = &rgb[(static_cast<std::size_t>(std::lround(at.y())) * c.width + std::lround(at.x())) * 3];
     EXPECT_GT(p[0], 100) << (inside_out ? "inside-out" : "outward") << " sphere";
     EXPECT_LT(p[2], 40) << (inside_out ? "inside-out" : "outward") << " sphere";
+  }
+}
+
+TEST(LevelIndices, HoldTheOctahedralTrianglesInACacheFriendlyOrder) {
+  for (int n : {257, 129, 65}) {
+    int pitch = gv::index_pitch(n);
+    std::vector<std::uint32_t> indices = gv::level_indices(n);
+    std::vector<std::array<std::uint32_t, 3>> drawn, expected;
+    for (std::size_t i = 0; i < indices.size(); i += 3) drawn.push_back({indices[i], indices[i + 1], indices[i + 2]});
+    for (const auto& t : gv::octahedral_triangles(n)) {
+      std::array<std::uint32_t, 3> renumbered{};
+      for (int k = 0; k < 3; ++k) renumbered[k] = static_cast<std::uint32_t>(t[k] / n * pitch + t[k] % n);
+      expected.push_back(renumbered);
+    }
+    std::sort(drawn.begin(), drawn.end());
+    std::sort(expected.begin(), expected.end());
+    EXPECT_EQ(drawn, expected) << n << "²";
+    // Mesa's draw module: runs of 1023 indices, repeats found in a table of 256 by index mod 256.
+    std::size_t shaded = 0;
+    for (std::size_t start = 0; start < indices.size(); start += 1023) {
+      std::vector<std::int64_t> table(256, -1);
+      for (std::size_t i = start; i < std::min(indices.size(), start + 1023); ++i)
+        if (std::exchange(table[indices[i] % 256], indices[i]) != indices[i]) ++shaded;
+    }
+    std::printf("%d²: each vertex shaded %.2f times\n", n, static_cast<double>(shaded) / (n * n));
+    EXPECT_LT(shaded, 1.25 * n * n) << n << "²";
   }
 }
 

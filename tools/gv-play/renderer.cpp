@@ -7,6 +7,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 namespace gv {
@@ -16,15 +17,16 @@ namespace {
 const char* character_vertex = R"(
 uniform usampler2DArray geometry;
 uniform sampler2DArray colour;
-uniform int n;
+uniform int pitch;
 uniform int layer;
 uniform int stride;
 uniform vec3 origin;
 uniform vec3 qstep;
 uniform mat4 model;
 uniform mat4 view_projection;
-out vec3 v_world;
-out vec3 v_normal;
+uniform vec3 eye;
+uniform bool has_colour;
+const vec3 light = vec3(0.4, -0.5, 1.0) / length(vec3(0.4, -0.5, 1.0));
 out vec3 v_colour;
 
 // pack_normal's octahedral encoding (content.h).
@@ -37,40 +39,31 @@ vec3 unpack_normal(uint code) {
 }
 
 void main() {
-  // A level's vertex i is pixel (row, col)·stride of the full image; its normal is the full image's,
-  // so that a coarse level keeps the fine level's shading. The row comes from a float division, exact
-  // below 2²⁴ vertices: a software renderer divides integers one lane at a time.
-  int row = int((float(gl_VertexID) + 0.5) / float(n));
-  ivec2 rc = ivec2(row, gl_VertexID - row * n) * stride;
+  // A level's vertex row·pitch + col is pixel (row, col)·stride of the full image (level_indices); its
+  // normal is the full image's, so that a coarse level keeps the fine level's shading. The row comes
+  // from a float division, exact below 2²⁴: a software renderer divides integers one lane at a time.
+  int row = int((float(gl_VertexID) + 0.5) / float(pitch));
+  ivec2 rc = ivec2(row, gl_VertexID - row * pitch) * stride;
   uvec4 q = texelFetch(geometry, ivec3(rc.y, rc.x, layer), 0);
   vec3 p = origin + vec3(q.xyz) * qstep;
   vec3 normal = unpack_normal(q.w);
   vec4 world = model * vec4(p, 1.0);
-  v_world = world.xyz;
-  v_normal = mat3(model) * normal;
-  v_colour = texelFetch(colour, ivec3(rc.y, rc.x, layer), 0).rgb;
+  vec3 normal_world = normalize(mat3(model) * normal);
+  vec3 to_eye = normalize(eye - world.xyz);
+  // An inside-out clip's normals point inwards: the side seen is the one lit.
+  if (dot(normal_world, to_eye) < 0.0) normal_world = -normal_world;
+  vec3 albedo = has_colour ? texelFetch(colour, ivec3(rc.y, rc.x, layer), 0).rgb : vec3(0.7);
+  float diffuse = max(dot(normal_world, light), 0.0);
+  float fill = 0.5 + 0.5 * dot(normal_world, to_eye);
+  v_colour = albedo * (0.25 * fill + 0.75 * diffuse + 0.1);
   gl_Position = view_projection * world;
 }
 )";
 
 const char* character_fragment = R"(
-uniform vec3 eye;
-uniform bool has_colour;
-in vec3 v_world;
-in vec3 v_normal;
 in vec3 v_colour;
 out vec4 out_colour;
-void main() {
-  vec3 n = normalize(v_normal);
-  vec3 to_eye = normalize(eye - v_world);
-  // An inside-out clip's normals point inwards: the side seen is the one lit.
-  if (dot(n, to_eye) < 0.0) n = -n;
-  vec3 light = normalize(vec3(0.4, -0.5, 1.0));
-  vec3 albedo = has_colour ? v_colour : vec3(0.7);
-  float diffuse = max(dot(n, light), 0.0);
-  float fill = 0.5 + 0.5 * max(dot(n, to_eye), 0.0);
-  out_colour = vec4(albedo * (0.25 * fill + 0.75 * diffuse) + 0.1 * albedo, 1.0);
-}
+void main() { out_colour = vec4(v_colour, 1.0); }
 )";
 
 const char* floor_vertex = R"(
@@ -162,7 +155,7 @@ struct Renderer::Gl {
   GLuint framebuffer = 0, colour_buffer = 0, depth_buffer = 0;
   GLuint character = 0, floor = 0, text = 0;
   GLuint empty_vao = 0;
-  std::vector<GLuint> level_vao, level_indices;
+  std::vector<GLuint> level_vao, level_buffer;
   std::vector<GLsizei> level_count;
   std::vector<GLenum> level_type;
   std::vector<GLuint> geometry, colour; // one array texture each per segment
@@ -171,7 +164,7 @@ struct Renderer::Gl {
   int text_width = 0, text_height = 0;
   const PlayContent* content = nullptr;
   struct {
-    GLint view_projection, model, n, layer, stride, origin, qstep, eye, has_colour;
+    GLint view_projection, model, pitch, layer, stride, origin, qstep, eye, has_colour;
   } at_character{};
   struct {
     GLint view_projection, centre, extent, root, shadow_radius;
@@ -203,7 +196,7 @@ Renderer::Renderer(const PlayContent& content, int width, int height)
   g.floor = program((version + floor_vertex).c_str(), (version + floor_fragment).c_str());
   g.text = program((version + text_vertex).c_str(), (version + text_fragment).c_str());
   auto at = [](GLuint p, const char* name) { return glGetUniformLocation(p, name); };
-  g.at_character = {at(g.character, "view_projection"), at(g.character, "model"), at(g.character, "n"),
+  g.at_character = {at(g.character, "view_projection"), at(g.character, "model"), at(g.character, "pitch"),
                     at(g.character, "layer"), at(g.character, "stride"), at(g.character, "origin"),
                     at(g.character, "qstep"), at(g.character, "eye"), at(g.character, "has_colour")};
   g.at_floor = {at(g.floor, "view_projection"), at(g.floor, "centre"), at(g.floor, "extent"), at(g.floor, "root"),
@@ -220,16 +213,14 @@ Renderer::Renderer(const PlayContent& content, int width, int height)
 
   levels_ = lod_levels(N);
   for (int n : levels_) {
-    std::vector<GLuint> indices;
-    for (const auto& t : octahedral_triangles(n))
-      for (int i : t) indices.push_back(static_cast<GLuint>(i));
+    std::vector<std::uint32_t> indices = level_indices(n);
     GLuint vao = 0, buffer = 0;
     glGenVertexArrays(1, &vao);
     glBindVertexArray(vao);
     glGenBuffers(1, &buffer);
     glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, buffer);
     // 16-bit indices where the level's vertices allow it: half the index traffic.
-    if (static_cast<long>(n) * n <= 65536) {
+    if (*std::max_element(indices.begin(), indices.end()) < 65536) {
       std::vector<GLushort> shorts(indices.begin(), indices.end());
       glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(shorts.size() * sizeof(GLushort)), shorts.data(),
                    GL_STATIC_DRAW);
@@ -242,7 +233,7 @@ Renderer::Renderer(const PlayContent& content, int width, int height)
       g.level_type.push_back(GL_UNSIGNED_INT);
     }
     g.level_vao.push_back(vao);
-    g.level_indices.push_back(buffer);
+    g.level_buffer.push_back(buffer);
     g.level_count.push_back(static_cast<GLsizei>(indices.size()));
   }
   glBindVertexArray(0);
@@ -276,7 +267,7 @@ Renderer::~Renderer() {
   glDeleteTextures(static_cast<GLsizei>(g.geometry.size()), g.geometry.data());
   glDeleteTextures(static_cast<GLsizei>(g.colour.size()), g.colour.data());
   glDeleteTextures(1, &g.text_texture);
-  glDeleteBuffers(static_cast<GLsizei>(g.level_indices.size()), g.level_indices.data());
+  glDeleteBuffers(static_cast<GLsizei>(g.level_buffer.size()), g.level_buffer.data());
   glDeleteVertexArrays(static_cast<GLsizei>(g.level_vao.size()), g.level_vao.data());
   glDeleteVertexArrays(1, &g.empty_vao);
   glDeleteProgram(g.character);
@@ -325,7 +316,7 @@ void Renderer::draw(const Frame& f) {
   glUniformMatrix4fv(g.at_character.view_projection, 1, GL_FALSE, view_projection.data());
   glUniformMatrix4fv(g.at_character.model, 1, GL_FALSE, model.data());
   glUniform1i(g.at_character.layer, f.frame);
-  glUniform1i(g.at_character.n, levels_[level]);
+  glUniform1i(g.at_character.pitch, index_pitch(levels_[level]));
   glUniform1i(g.at_character.stride, (g.content->size - 1) / (levels_[level] - 1));
   glUniform3f(g.at_character.origin, static_cast<float>(s.header.origin.x()), static_cast<float>(s.header.origin.y()),
               static_cast<float>(s.header.origin.z()));
@@ -389,6 +380,29 @@ void Renderer::present(int window_width, int window_height) const {
   glBindFramebuffer(GL_READ_FRAMEBUFFER, gl_->framebuffer);
   glBindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
   glBlitFramebuffer(0, 0, width_, height_, 0, 0, window_width, window_height, GL_COLOR_BUFFER_BIT, GL_LINEAR);
+}
+
+int index_pitch(int n) { return n <= 16 ? 16 : 16 + 256 * ((n - 16 + 255) / 256); }
+
+std::vector<std::uint32_t> level_indices(int n) {
+  // Mesa's draw module shades the vertices of each run of 1023 indices afresh, finding repeats in a
+  // 256-entry table indexed by vertex number mod 256. Row by row, a 257-wide grid has (r, c + 1) and
+  // (r + 1, c) on one entry, and each vertex was shaded five times. Tiles of 14×12 quads (15×13
+  // vertices) with a pitch ≡ 16 mod 256 give every vertex of a tile its own entry: 1.2 shadings each.
+  constexpr int tile_rows = 14, tile_cols = 12;
+  std::vector<std::array<int, 3>> triangles = octahedral_triangles(n);
+  int quads = n - 1, pitch = index_pitch(n);
+  std::vector<std::uint32_t> indices;
+  indices.reserve(triangles.size() * 3);
+  for (int r0 = 0; r0 < quads; r0 += tile_rows)
+    for (int c0 = 0; c0 < quads; c0 += tile_cols)
+      for (int r = r0; r < std::min(r0 + tile_rows, quads); ++r)
+        for (int c = c0; c < std::min(c0 + tile_cols, quads); ++c)
+          // octahedral_triangles gives each quad's two triangles in turn, quads row by row.
+          for (int k = 0; k < 2; ++k)
+            for (int i : triangles[2 * static_cast<std::size_t>(r * quads + c) + k])
+              indices.push_back(static_cast<std::uint32_t>(i / n * pitch + i % n));
+  return indices;
 }
 
 std::vector<int> lod_levels(int N) {

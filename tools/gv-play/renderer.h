@@ -6,9 +6,11 @@
 // triangulation; a vertex's position and normal come from one texel fetched by gl_VertexID, so nothing
 // about the geometry is uploaded per frame and a vertex costs one lookup. On a software renderer
 // (llvmpipe shades vertices and sets up triangles on one thread) the work per frame is that of the
-// vertices and triangles drawn: back faces are culled, and the character is drawn before the floor so
-// that the floor behind it fails the depth test unshaded. Everything is drawn into an offscreen
-// framebuffer of the output size, which is then read back or shown.
+// vertices and triangles drawn: the indices run tile by tile so that its vertex cache shades each
+// vertex about once, a vertex is lit where it is shaded so that a triangle carries one colour to set
+// up (at these sizes a triangle covers a pixel or a few), back faces are culled, and the character is
+// drawn before the floor so that the floor behind it fails the depth test unshaded. Everything is
+// drawn into an offscreen framebuffer of the output size, which is then read back or shown.
 #include "tools/gv-play/content.h"
 
 #include <Eigen/Core>
@@ -59,6 +61,11 @@ private:
   int width_ = 0, height_ = 0;
 };
 
+// The vertex numbering of an n² level: pixel (row, col) is vertex row·index_pitch(n) + col.
+int index_pitch(int n);
+// The octahedral triangulation of an n² level (octahedral_triangles) in that numbering, in the order
+// that a software renderer's vertex cache reuses best: tile by tile.
+std::vector<std::uint32_t> level_indices(int n);
 // N of each level of detail of an N² clip: every 2nd texel of the level before, down to 65² and at most
 // three levels (257, 129, 65).
 std::vector<int> lod_levels(int N);
