@@ -75,6 +75,27 @@ TEST(Key, TsinghuaDomeIoU) {
   EXPECT_GE(sum_grown / n, 0.953);
 }
 
+// In views 3 and 4 of the Tsinghua set an arm encloses a patch of dark wall that GrabCut's smoothness
+// term gives to the person; the colour models' support for each added region takes it back.
+TEST(Key, TsinghuaEnclosedWallStaysBackdrop) {
+  std::filesystem::path dir = std::filesystem::path(GV_SOURCE_DIR) / "../shared/data/tsinghua_dome_wd2";
+  if (!std::filesystem::exists(dir / "images")) GTEST_SKIP() << "needs " << dir.string();
+  gv::key::KeyOptions all;
+  all.support = -20; // keeps every region GrabCut adds
+  for (int c : {3, 4}) {
+    std::string stem = "WD2_" + std::to_string(c) + "_00020";
+    cv::Mat image = cv::imread((dir / "images" / (stem + ".png")).string(), cv::IMREAD_COLOR);
+    cv::Mat truth = cv::imread((dir / "silhouettes" / (stem + "_segmented.png")).string(), cv::IMREAD_GRAYSCALE) >= 128;
+    ASSERT_FALSE(image.empty());
+    ASSERT_FALSE(truth.empty());
+    int kept = cv::countNonZero((gv::key::key(image, all) >= 128) & ~truth);
+    int supported = cv::countNonZero((gv::key::key(image, {}) >= 128) & ~truth);
+    std::printf("view %d: %d pixels of backdrop taken for person with every region GrabCut adds, %d with the supported ones\n",
+                c, kept, supported);
+    EXPECT_LT(supported, 0.4 * kept) << "view " << c;
+  }
+}
+
 TEST(Key, RefusesAnImageThatIsNotABackdrop) {
   cv::Mat grey(72, 96, CV_8UC3, cv::Scalar(128, 128, 128));
   cv::rectangle(grey, cv::Rect(30, 20, 20, 30), cv::Scalar(20, 30, 200), cv::FILLED);
