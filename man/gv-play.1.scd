@@ -18,7 +18,10 @@ same texel, so a vertex costs one lookup. Back faces are culled (each clip's ori
 load, so an inside-out clip shows its near side too) and the character is drawn before the floor. A
 floor with a grid and a contact shadow shows the character's direction and speed. The level of detail
 (257², 129², 65², every second texel of the level before) follows the character's size on screen unless
-*--lod* fixes it: 65² up to 128 pixels tall, 129² up to 256, 257² above.
+*--lod* fixes it: 65² up to 256 pixels tall, 129² up to 512, 257² above (a grid row per 4 pixels or
+finer). For a software renderer, which shades vertices and sets up triangles on one thread, the
+triangles are indexed tile by tile so that its vertex cache shades each vertex about once, and the
+character is lit per vertex, at these sizes a triangle covering a pixel or a few.
 
 The player's world is z up with the floor at z = 0. With a rig (*--rig* or *--camera*), its *up* and
 *floor* (see *cameras.yaml*) bring a character reconstructed in the rig's frame into that world, so a
@@ -74,6 +77,10 @@ drag: pan; wheel: zoom. *f*: follow the character. *c*: the rig's cameras in tur
 
 *--width* _W_, *--height* _H_
 	The window's size (default 720×576); *--camera* uses the camera's.
+
+*--distance* _M_
+	Start the orbit camera _M_ metres from the character (0.5 to 50; by default 2.2 times its size, at
+	least 2); the wheel zooms from there.
 
 *--speed* _S_
 	Playback speed of a single video (1/16 to 16).

@@ -127,6 +127,16 @@ TEST(Renderer, ShowsTheNearSideWhateverTheClipsOrientation) {
   }
 }
 
+TEST(AutomaticLod, PicksTheCoarsestLevelWithARowPerFourPixels) {
+  const std::vector<int> levels{257, 129, 65};
+  EXPECT_EQ(gv::automatic_lod(levels, 100), 2);
+  EXPECT_EQ(gv::automatic_lod(levels, 256), 2);
+  EXPECT_EQ(gv::automatic_lod(levels, 330), 1); // the follow camera's view of a character at 720×576
+  EXPECT_EQ(gv::automatic_lod(levels, 512), 1);
+  EXPECT_EQ(gv::automatic_lod(levels, 900), 0);
+  EXPECT_EQ(gv::automatic_lod({65}, 900), 0);
+}
+
 TEST(LevelIndices, HoldTheOctahedralTrianglesInACacheFriendlyOrder) {
   for (int n : {257, 129, 65}) {
     int pitch = gv::index_pitch(n);

@@ -27,6 +27,9 @@ int main(int argc, char** argv) {
   app.add_option("--height", o.height, "Window height in pixels (--camera: the camera's)")
       ->capture_default_str()
       ->check(CLI::Range(16, 8192));
+  app.add_option("--distance", o.distance, "Start the orbit camera this many metres from the character "
+                                           "(default: 2.2 times its size, at least 2)")
+      ->check(CLI::Range(0.5, 50.0));
   app.add_option("--speed", o.speed, "Playback speed of a single video")->capture_default_str()->check(
       CLI::Range(1.0 / 16, 16.0));
   bool no_status = false, no_floor = false;

@@ -309,7 +309,7 @@ int play(const PlayOptions& o) {
   input.follow = !content.single_video;
   const Eigen::AlignedBox3d& bounds = content.segments[playback.segment()].bounds;
   input.orbit.target = playback.placement() * bounds.center();
-  input.orbit.distance = std::max(2.0, 2.2 * bounds.sizes().maxCoeff());
+  input.orbit.distance = o.distance > 0 ? o.distance : std::max(2.0, 2.2 * bounds.sizes().maxCoeff());
   glfwSetWindowUserPointer(window.handle, &input);
   glfwSetKeyCallback(window.handle, on_key);
   glfwSetMouseButtonCallback(window.handle, on_mouse_button);

@@ -17,6 +17,7 @@ struct PlayOptions {
   int bench = 0;           // render this many frames with vsync off and print frames per second
   std::string lod = "auto"; // auto, or a level 0, 1, 2 (257², 129², 65²)
   int width = 720, height = 576;
+  double distance = 0;     // the orbit camera's distance from the character at the start (0: by its size)
   double speed = 1;        // playback speed of a single video
   bool status = true;      // the on-screen status line
   bool floor = true;

@@ -415,10 +415,12 @@ std::vector<int> lod_levels(int N) {
 }
 
 int automatic_lod(const std::vector<int>& level_sizes, double pixels) {
-  // A grid row per two pixels of height is as fine as the eye can tell at this size.
+  // The coarsest level with a grid row per 4 pixels of height: the character's height spans half to
+  // all of an n² image's n − 1 rows, so its triangles' edges are 2 to 4 pixels long, where a finer grid
+  // changes neither the silhouette nor the shading visibly but costs four times the triangles.
   int chosen = 0;
   for (std::size_t i = 0; i < level_sizes.size(); ++i)
-    if (level_sizes[i] - 1 >= pixels / 2) chosen = static_cast<int>(i);
+    if (level_sizes[i] - 1 >= pixels / 4) chosen = static_cast<int>(i);
   return chosen;
 }
 
