@@ -17,22 +17,32 @@ masks _CAPTURE/M/mask/<camera>/F.png_ and the cameras of _CAPTURE/cameras.yaml_.
 
 In each pass, the surface voxels (occupied, with a face neighbour that is not) are drawn into one item
 buffer per camera: every pixel whose centre falls in the projection of a voxel's cube names the nearest
-such voxel, so visibility is exact for the current surface. A voxel gathers the pixels that name it,
-inside the silhouettes only, in the cameras that face it (more than 14.5° from its tangent plane, the
+such voxel, so visibility is exact for the current surface. The buffers are kept from pass to pass and
+only the pixels that named a voxel just carved are redrawn. A voxel gathers the pixels that name it,
+inside the silhouettes and off their rims only (a rim pixel mixes the person with the backdrop), in the
+cameras that face it (more than 14.5° from its tangent plane, the
 plane found from the occupancy around it; a grazing view's footprint shows surface far from the voxel).
-Each camera's pixels are averaged first, so that texture finer than a voxel does not read as
-disagreement; a voxel seen by at least *--min-views* cameras whose mean colours have a standard
-deviation across the cameras (the RMS over R, G and B, in 8-bit levels) above *--threshold* is carved.
-Every inconsistent voxel of a pass goes at once; the passes repeat with fresh item buffers until one
-carves nothing, or *--iterations* passes have run (a warning then says so).
+
+A voxel seen by at least *--min-views* cameras is carved when their colours disagree: when σ, the
+standard deviation across the cameras of each camera's mean colour (the RMS over R, G and B, in 8-bit
+levels), exceeds *--threshold* plus *--adaptive* times σ_w, the standard deviation of the pixels about
+their own camera's mean (pooled over the cameras). Averaging each camera's pixels first keeps texture
+finer than a voxel from reading as disagreement. The adaptive term (the adaptive threshold of Slabaugh
+et al., "Methods for Volumetric Reconstruction of Visual Scenes", 2004) keeps the threshold low where a
+voxel's footprint is uniform, as on plain cloth, where a phantom voxel sees the same cloth at different
+shades, and raises it where the footprint straddles an edge of the texture, where the cameras' means
+differ on the true surface too. Every inconsistent voxel of a pass goes at once; the passes repeat until
+one carves nothing, or *--iterations* passes have run (a warning then says so).
 
 Kept voxels keep the hull's fractional occupancy. The output is an OpenVDB file with the *occupancy*
 float grid and a *colour* grid (RGB, 0 to 1, the images' values over 255) holding the mean colour of each
 surface voxel; it is written to a temporary name and renamed when complete.
 
-The default threshold was chosen on *gv-synth* captures: below it the carving eats into the true surface
-where the actor's weave varies within a voxel's footprint; above it the hull's false concavity fillers
-survive.
+The defaults were chosen on *gv-synth* captures (10 cameras, 720×576, 1 cm voxels, true masks): with
+a threshold of 5 the carving of an idle frame no longer stops within 64 passes, as it digs into the true
+surface, while a threshold of 20 with no adaptive term leaves most of the hull's false concavity fillers
+(the mean distance from the mesh to the true surface is 10.4 mm on that frame, 7.8 mm with the
+defaults). Noisier cameras want a higher threshold.
 
 # OPTIONS
 
@@ -43,8 +53,12 @@ survive.
 	The volume to write (.vdb).
 
 *--threshold* _T_
-	Carve a voxel whose cameras' mean colours have a standard deviation above _T_ 8-bit levels
-	(default 20).
+	Carve a voxel whose cameras' mean colours have a standard deviation above _T_ 8-bit levels plus
+	the adaptive term (default 6).
+
+*--adaptive* _A_
+	Raise the threshold by _A_ times the pixels' standard deviation within each camera (default 1;
+	0 gives a fixed threshold).
 
 *--min-views* _K_
 	Never carve a voxel seen by fewer than _K_ cameras (default 2).

@@ -1,1 +1,1 @@
-gv_add_unit_test(test_reconstruction SOURCES accuracy_test.cpp LIBS gv_synth gv_hull gv_mc gv_format_capture)
+gv_add_unit_test(test_reconstruction SOURCES accuracy_test.cpp LIBS gv_synth gv_hull gv_mc gv_photohull gv_format_capture)

@@ -10,6 +10,7 @@
 #include "tools/gv-hull/visual_hull.h"
 #include "tools/gv-mc/marching_cubes.h"
 #include "tools/gv-mc/surface.h"
+#include "tools/gv-photohull/photo_hull.h"
 #include "tools/gv-synth/synth.h"
 
 #include <gtest/gtest.h>
@@ -65,4 +66,47 @@ TEST(Reconstruction, HullOfTrueMasksWithinEightMillimetres) {
   EXPECT_LE(back.mean_mm, 8.0);
   EXPECT_LE(out.p95_mm, 25.0);
   EXPECT_LE(back.p95_mm, 25.0);
+}
+
+// The photo hull where the visual hull is worst: an idle frame, whose arms hang close to the body and leave
+// phantoms in front of and behind the torso that no silhouette removes. The colours carve most of them
+// (scripts/bench-reconstruction, which samples the meshes evenly by area, measures 13.3 mm from the hull's
+// mesh to the true surface and 7.8 mm from the photo hull's; from the vertices, as here, the figures are
+// higher), and the carving never eats into the true surface: the truth lies no farther from the photo
+// hull's mesh than from the hull's.
+TEST(Reconstruction, PhotoHullCarvesTheIdlePhantomsAndNotTheBody) {
+  const fs::path dir = fs::temp_directory_path() / ("gv-reconstruction-photo-test-" + std::to_string(::getpid()));
+  gv::synth::SynthOptions synth;
+  synth.output = (dir / "cap").string();
+  synth.frames = 1;
+  synth.motions = {"idle"};
+  gv::synth::synthesize(synth);
+
+  const gv::Capture capture(dir / "cap");
+  const auto& cameras = capture.rig().cameras;
+  std::vector<cv::Mat> images, masks;
+  for (int c = 0; c < static_cast<int>(cameras.size()); ++c) {
+    images.push_back(capture.image("idle", c, 0));
+    masks.push_back(capture.mask("truth/idle", c, 0));
+  }
+  const gv::VoxelGrid hull = gv::visual_hull(capture.rig(), masks, gv::HullOptions{});
+  const gv::PhotoHull photo = gv::photo_hull(cameras, images, masks, hull, gv::PhotoHullOptions{});
+  auto mesh_of = [](const gv::VoxelGrid& grid) {
+    return gv::mesh_arrays(gv::make_surface(gv::marching_cubes(grid, 0.5f), gv::SurfaceOptions{}));
+  };
+  const gv::MeshArrays hull_mesh = mesh_of(hull), photo_mesh = mesh_of(photo.grid);
+  const gv::MeshArrays truth = gv::mesh_arrays(gv::read_mesh((dir / "cap/truth/idle/0000.ply").string()));
+  fs::remove_all(dir);
+
+  EXPECT_TRUE(photo.converged);
+  const Figures out = distances(photo_mesh, truth), back = distances(truth, photo_mesh);
+  const Figures hull_out = distances(hull_mesh, truth), hull_back = distances(truth, hull_mesh);
+  RecordProperty("hull_mesh_to_truth_mean_mm", std::to_string(hull_out.mean_mm));
+  RecordProperty("photo_mesh_to_truth_mean_mm", std::to_string(out.mean_mm));
+  RecordProperty("hull_truth_to_mesh_mean_mm", std::to_string(hull_back.mean_mm));
+  RecordProperty("photo_truth_to_mesh_mean_mm", std::to_string(back.mean_mm));
+  EXPECT_LE(out.mean_mm, 10.0);
+  EXPECT_LT(out.mean_mm, 0.75 * hull_out.mean_mm);
+  EXPECT_LE(back.mean_mm, hull_back.mean_mm);
+  EXPECT_LE(back.p95_mm, hull_back.p95_mm);
 }

@@ -70,6 +70,9 @@ int main(int argc, char** argv) {
   app.add_option("--threshold", o.photo.threshold,
                  "Carve a voxel whose cameras' mean colours have a standard deviation above this, in 8-bit levels")
       ->capture_default_str()->check(gv::non_negative);
+  app.add_option("--adaptive", o.photo.adaptive,
+                 "Raise the threshold by this many times the pixels' standard deviation within each view")
+      ->capture_default_str()->check(gv::non_negative);
   app.add_option("--min-views", o.photo.min_views, "Never carve a voxel seen by fewer cameras")
       ->capture_default_str()->check(gv::positive);
   app.add_option("--iterations", o.photo.max_iterations, "Carving passes at most")

@@ -85,19 +85,29 @@ int convex_hull(std::array<Eigen::Vector2d, 8> p, std::array<Eigen::Vector2d, 16
 // totals are exact whatever order they are added in.
 struct Gathered {
   std::int32_t n = 0;
-  std::array<std::int32_t, 3> sum{}; // R, G, B
+  std::array<std::int32_t, 3> sum{};     // R, G, B
+  std::array<std::int64_t, 3> squares{}; // of R, G, B
 };
 
 // One camera's item buffer over the rectangle of its image that the hull can cover (found once: the
-// carving only shrinks the hull), kept between passes so that each pass only clears it.
+// carving only shrinks the hull), kept between passes: carving a voxel changes only the pixels that named
+// it, where the ray goes on to whatever lies behind (a voxel it uncovers was interior, so behind an
+// occupied neighbour everywhere else), so each pass redraws only those pixels.
 struct View {
   const Camera* camera;
   const cv::Mat* image;
   const cv::Mat* mask;
   int x0 = 0, y0 = 0, x1 = -1, y1 = -1; // the rectangle, inclusive; empty when x1 < x0
-  std::vector<std::int32_t> item;       // surface voxel index per pixel of the rectangle, −1 for none
+  std::vector<std::int32_t> item;       // grid index of the nearest surface voxel per pixel, −1 for none
   std::vector<float> depth;             // camera-space z of that voxel's centre
+  std::vector<unsigned char> dirty;     // per pixel: to be redrawn
+  std::vector<unsigned char> dirty_tile; // per kTile×kTile block of pixels: holds a dirty pixel
+  int tiles_x = 0;
+  std::vector<unsigned char> core;      // per pixel of the rectangle: inside the silhouette, not on its rim
 };
+
+// A redraw skips a voxel whose footprint meets no kTile×kTile block that holds a dirty pixel.
+constexpr int kTile = 8;
 
 // The pixels that the occupied voxels' cubes can cover: the projection of their bounding box's corners
 // (the whole image when one is behind the camera, where that projection says nothing).
@@ -125,8 +135,18 @@ void place(View& view, const VoxelGrid& hull, const Eigen::Vector3i& lo, const E
   view.y1 = std::min(camera.height - 1, static_cast<int>(std::ceil(hi_y)));
   const std::size_t pixels = view.x1 < view.x0 || view.y1 < view.y0 ? 0 :
       static_cast<std::size_t>(view.x1 - view.x0 + 1) * static_cast<std::size_t>(view.y1 - view.y0 + 1);
-  view.item.resize(pixels);
-  view.depth.resize(pixels);
+  view.item.assign(pixels, -1);
+  view.depth.assign(pixels, std::numeric_limits<float>::infinity());
+  view.dirty.assign(pixels, 1);
+  view.core.assign(pixels, 0);
+  const cv::Mat& mask = *view.mask;
+  auto person = [&](int x, int y) { return x >= 0 && y >= 0 && x < mask.cols && y < mask.rows && mask.at<unsigned char>(y, x) >= 128; };
+  for (int y = view.y0; y <= view.y1; ++y)
+    for (int x = view.x0; x <= view.x1; ++x)
+      view.core[static_cast<std::size_t>(y - view.y0) * (view.x1 - view.x0 + 1) + (x - view.x0)] =
+          person(x, y) && person(x - 1, y) && person(x + 1, y) && person(x, y - 1) && person(x, y + 1);
+  view.tiles_x = (view.x1 - view.x0 + kTile) / kTile;
+  view.dirty_tile.assign(pixels == 0 ? 0 : static_cast<std::size_t>(view.tiles_x) * ((view.y1 - view.y0 + kTile) / kTile), 1);
 }
 
 // The eight corners of the cube of half-edge `half` around X, in pixels; false when one is not in front
@@ -153,65 +173,107 @@ bool project_cube(const Camera& camera, const Eigen::Matrix<double, 3, 4>& P, co
   return true;
 }
 
-// Draws the surface voxels into the camera's item buffer and gathers, per voxel, its pixels' colours.
-// A view within acos(kGrazing) of a voxel's tangent plane sees, through the voxel's footprint, surface
-// points far from it: its colours are evidence of nothing. The voxel still occludes in that view.
-constexpr double kGrazing = 0.25;
+// Marks the pixels that name a voxel carved since the last drawing (now empty in grid) for redrawing.
+// Returns whether there is any.
+bool mark_carved(View& view, const VoxelGrid& grid) {
+  const int w = view.x1 - view.x0 + 1;
+  std::fill(view.dirty.begin(), view.dirty.end(), 0);
+  std::fill(view.dirty_tile.begin(), view.dirty_tile.end(), 0);
+  bool any = false;
+  for (std::size_t i = 0; i < view.item.size(); ++i) {
+    const std::int32_t v = view.item[i];
+    if (v < 0 || occupied(grid.value[static_cast<std::size_t>(v)])) continue;
+    view.item[i] = -1, view.depth[i] = std::numeric_limits<float>::infinity(), view.dirty[i] = 1;
+    const int x = static_cast<int>(i % static_cast<std::size_t>(w)), y = static_cast<int>(i / static_cast<std::size_t>(w));
+    view.dirty_tile[static_cast<std::size_t>(y / kTile) * view.tiles_x + x / kTile] = 1;
+    any = true;
+  }
+  return any;
+}
 
-void gather(View& view, const VoxelGrid& grid, const std::vector<std::size_t>& surface,
-            const std::vector<Eigen::Vector3d>& normals, std::vector<Gathered>& gathered) {
+// Whether the pixel rectangle [x0, x1] × [y0, y1] of the image (inside the view's rectangle) meets a
+// dirty tile.
+bool meets_dirty(const View& view, int x0, int y0, int x1, int y1) {
+  for (int ty = (y0 - view.y0) / kTile; ty <= (y1 - view.y0) / kTile; ++ty)
+    for (int tx = (x0 - view.x0) / kTile; tx <= (x1 - view.x0) / kTile; ++tx)
+      if (view.dirty_tile[static_cast<std::size_t>(ty) * view.tiles_x + tx]) return true;
+  return false;
+}
+
+// Draws the surface voxels into the camera's dirty pixels: each pixel whose centre lies in the convex
+// projection of a voxel's cube names the nearest such voxel (by the depth of its centre; the first in
+// index order among equals, as a full redraw would).
+void redraw(View& view, const VoxelGrid& grid, const std::vector<std::size_t>& surface) {
   const Camera& camera = *view.camera;
   const int w = view.x1 - view.x0 + 1;
-  std::fill(view.item.begin(), view.item.end(), -1);
-  std::fill(view.depth.begin(), view.depth.end(), std::numeric_limits<float>::infinity());
   const Eigen::Matrix<double, 3, 4> P = camera.projection();
   const double half = grid.voxel / 2;
   std::array<Eigen::Vector2d, 8> corners;
   std::array<Eigen::Vector2d, 16> hull;
-  std::vector<unsigned char> facing(surface.size(), 0);
-  const Eigen::Vector3d eye = camera.centre();
-  for (std::size_t s = 0; s < surface.size(); ++s) {
-    const Eigen::Vector3d X = voxel_centre(grid, surface[s]);
+  for (const std::size_t v : surface) {
+    const Eigen::Vector3d X = voxel_centre(grid, v);
     if (!project_cube(camera, P, X, half, corners)) continue;
-    facing[s] = normals[s].isZero() || normals[s].dot((eye - X).normalized()) >= kGrazing;
-    const int m = convex_hull(corners, hull);
-    if (m < 3) continue;
-    double lo_x = hull[0].x(), hi_x = lo_x, lo_y = hull[0].y(), hi_y = lo_y;
-    for (int k = 1; k < m; ++k) {
-      lo_x = std::min(lo_x, hull[k].x()), hi_x = std::max(hi_x, hull[k].x());
-      lo_y = std::min(lo_y, hull[k].y()), hi_y = std::max(hi_y, hull[k].y());
+    double lo_x = corners[0].x(), hi_x = lo_x, lo_y = corners[0].y(), hi_y = lo_y;
+    for (int k = 1; k < 8; ++k) {
+      lo_x = std::min(lo_x, corners[k].x()), hi_x = std::max(hi_x, corners[k].x());
+      lo_y = std::min(lo_y, corners[k].y()), hi_y = std::max(hi_y, corners[k].y());
     }
-    if (!(hi_x >= view.x0 && hi_y >= view.y0 && lo_x <= view.x1 && lo_y <= view.y1)) continue;
     const int x0 = std::max(view.x0, static_cast<int>(std::ceil(lo_x))), x1 = std::min(view.x1, static_cast<int>(std::floor(hi_x)));
     const int y0 = std::max(view.y0, static_cast<int>(std::ceil(lo_y))), y1 = std::min(view.y1, static_cast<int>(std::floor(hi_y)));
+    if (x1 < x0 || y1 < y0 || !meets_dirty(view, x0, y0, x1, y1)) continue;
+    const int m = convex_hull(corners, hull);
+    if (m < 3) continue;
     const float z = static_cast<float>(camera.to_camera(X).z());
     for (int y = y0; y <= y1; ++y)
       for (int x = x0; x <= x1; ++x) {
+        const std::size_t i = static_cast<std::size_t>(y - view.y0) * w + (x - view.x0);
+        if (!view.dirty[i] || !(z < view.depth[i])) continue;
         const Eigen::Vector2d p(x, y);
         bool inside = true;
         for (int k = 0; k < m && inside; ++k) inside = cross(hull[k], hull[(k + 1) % m], p) >= 0;
-        const std::size_t i = static_cast<std::size_t>(y - view.y0) * w + (x - view.x0);
-        if (inside && z < view.depth[i]) view.depth[i] = z, view.item[i] = static_cast<std::int32_t>(s);
+        if (inside) view.depth[i] = z, view.item[i] = static_cast<std::int32_t>(v);
       }
   }
+}
+
+// Gathers, per surface voxel, the colours of the pixels that name it. A view within acos(kGrazing) of a
+// voxel's tangent plane sees, through the voxel's footprint, surface points far from it: its colours are
+// evidence of nothing. The voxel still occludes in that view. slot: the surface index of each grid voxel.
+constexpr double kGrazing = 0.25;
+
+void gather(const View& view, const VoxelGrid& grid, const std::vector<std::size_t>& surface,
+            const std::vector<std::int32_t>& slot, const std::vector<Eigen::Vector3d>& normals,
+            std::vector<Gathered>& gathered) {
+  std::fill(gathered.begin(), gathered.end(), Gathered{});
+  std::vector<unsigned char> facing(surface.size());
+  const Eigen::Vector3d eye = view.camera->centre();
+  for (std::size_t s = 0; s < surface.size(); ++s)
+    facing[s] = normals[s].isZero() || normals[s].dot((eye - voxel_centre(grid, surface[s])).normalized()) >= kGrazing;
+  const int w = view.x1 - view.x0 + 1;
   for (int y = view.y0; y <= view.y1; ++y) {
-    const unsigned char* mask = view.mask->ptr<unsigned char>(y);
+    const unsigned char* core = view.core.data() + static_cast<std::size_t>(y - view.y0) * w;
     const cv::Vec3b* image = view.image->ptr<cv::Vec3b>(y);
     const std::int32_t* item = view.item.data() + static_cast<std::size_t>(y - view.y0) * w;
     for (int x = view.x0; x <= view.x1; ++x) {
-      const std::int32_t s = item[x - view.x0];
-      if (s < 0 || !facing[static_cast<std::size_t>(s)] || mask[x] < 128) continue;
+      const std::int32_t v = item[x - view.x0];
+      if (v < 0 || !core[x - view.x0]) continue;
+      const std::int32_t s = slot[static_cast<std::size_t>(v)];
+      if (s < 0 || !facing[static_cast<std::size_t>(s)]) continue;
       const cv::Vec3b& bgr = image[x];
       Gathered& g = gathered[static_cast<std::size_t>(s)];
       ++g.n;
-      for (int c = 0; c < 3; ++c) g.sum[c] += bgr[2 - c];
+      for (int c = 0; c < 3; ++c) {
+        g.sum[c] += bgr[2 - c];
+        g.squares[c] += bgr[2 - c] * bgr[2 - c];
+      }
     }
   }
 }
 
 struct Consistency {
   int views = 0;
-  double sigma = 0; // RMS over channels of the standard deviation of the views' means, 8-bit levels
+  double sigma = 0;  // RMS over channels of the standard deviation of the views' means, 8-bit levels
+  double within = 0; // RMS over channels of the pixels' standard deviation about their own view's mean
   Eigen::Vector3f mean = Eigen::Vector3f::Zero();
 };
 
@@ -221,6 +283,7 @@ Consistency consistency(const std::vector<std::vector<Gathered>>& per_camera, st
   Consistency out;
   std::int64_t n = 0;
   std::array<std::int64_t, 3> sum{};
+  double residual = 0; // sum over views, pixels and channels of the squared difference from the view's mean
   Eigen::Vector3d mean_of_means = Eigen::Vector3d::Zero(), squares_of_means = Eigen::Vector3d::Zero();
   for (const auto& camera : per_camera) {
     const Gathered& g = camera[s];
@@ -232,6 +295,7 @@ Consistency consistency(const std::vector<std::vector<Gathered>>& per_camera, st
       const double m = static_cast<double>(g.sum[c]) / g.n;
       mean_of_means[c] += m;
       squares_of_means[c] += m * m;
+      residual += std::max(0.0, static_cast<double>(g.squares[c]) - m * static_cast<double>(g.sum[c]));
     }
   }
   if (n == 0) return out;
@@ -239,12 +303,14 @@ Consistency consistency(const std::vector<std::vector<Gathered>>& per_camera, st
   mean_of_means /= out.views;
   const Eigen::Vector3d variance = (squares_of_means / out.views - mean_of_means.cwiseAbs2()).cwiseMax(0.0);
   out.sigma = std::sqrt(variance.sum() / 3);
+  if (n > out.views) out.within = std::sqrt(residual / (3.0 * static_cast<double>(n - out.views)));
   return out;
 }
 
 void check_inputs(const std::vector<Camera>& cameras, const std::vector<cv::Mat>& images,
                   const std::vector<cv::Mat>& masks, const PhotoHullOptions& options) {
   if (!(options.threshold >= 0)) throw UsageError("--threshold must be at least 0");
+  if (!(options.adaptive >= 0)) throw UsageError("--adaptive must be at least 0");
   if (options.min_views < 1) throw UsageError("--min-views must be at least 1");
   if (options.max_iterations < 1) throw UsageError("--iterations must be at least 1");
   if (images.size() != cameras.size() || masks.size() != cameras.size())
@@ -309,21 +375,30 @@ PhotoHull photo_hull(const std::vector<Camera>& cameras, const std::vector<cv::M
 
   PhotoHull out;
   out.grid = hull;
+  if (hull.value.size() > static_cast<std::size_t>(std::numeric_limits<std::int32_t>::max()))
+    throw Error("", "the hull has more voxels than an item buffer can name");
   std::vector<std::size_t> surface;
   std::vector<Consistency> judged;
+  std::vector<std::int32_t> slot(hull.value.size(), -1);
+  std::vector<std::vector<Gathered>> per_camera(cameras.size());
   for (;;) {
+    for (const std::size_t v : surface) slot[v] = -1;
     surface = surface_voxels(out.grid);
+    for (std::size_t s = 0; s < surface.size(); ++s) slot[surface[s]] = static_cast<std::int32_t>(s);
     std::vector<Eigen::Vector3d> normals(surface.size());
     parallel_for(surface.size(), [&](std::size_t s) { normals[s] = voxel_normal(out.grid, surface[s]); });
-    std::vector<std::vector<Gathered>> per_camera(cameras.size(), std::vector<Gathered>(surface.size()));
-    parallel_for(views.size(), [&](std::size_t c) { gather(views[c], out.grid, surface, normals, per_camera[c]); });
+    parallel_for(views.size(), [&](std::size_t c) {
+      if (out.iterations == 0 || mark_carved(views[c], out.grid)) redraw(views[c], out.grid, surface);
+      per_camera[c].resize(surface.size());
+      gather(views[c], out.grid, surface, slot, normals, per_camera[c]);
+    });
     judged.assign(surface.size(), {});
     parallel_for(surface.size(), [&](std::size_t s) { judged[s] = consistency(per_camera, s); });
     if (out.iterations == options.max_iterations) break;
     ++out.iterations;
     long carved = 0;
     for (std::size_t s = 0; s < surface.size(); ++s)
-      if (judged[s].views >= options.min_views && judged[s].sigma > options.threshold) {
+      if (judged[s].views >= options.min_views && judged[s].sigma > options.threshold + options.adaptive * judged[s].within) {
         out.grid.value[surface[s]] = 0;
         ++carved;
       }

@@ -4,16 +4,22 @@
 //
 // A pass: the surface voxels (occupied, value >= 0.5, with a 6-neighbour that is not) are drawn into one
 // item buffer per camera — every pixel whose centre lies in the convex projection of a voxel's cube names
-// the nearest such voxel — so that visibility is exact for the current surface. Each voxel gathers the
-// pixels that name it, inside the silhouette only (a footprint that overlaps the backdrop at a silhouette
-// edge is not evidence against it), and only in the views that face it: its normal, from the occupancy
-// gradient, within 75.5° of the direction to the camera (a grazing view's footprint shows surface far
-// from the voxel). A voxel seen by at least min_views cameras whose colours disagree is carved: the
-// standard deviation across its views of each view's mean colour (the RMS over R, G, B, in 8-bit levels)
-// above threshold. Culbertson et al. pool all the pixels instead; averaging per view first keeps texture
-// finer than a voxel (a weave, a stripe's edge) from reading as disagreement, which at 1 cm voxels and a
-// few pixels per voxel it otherwise does. All the inconsistent voxels of a pass go at once; the passes
-// repeat, with fresh item buffers, until one carves nothing or max_iterations is reached.
+// the nearest such voxel — so that visibility is exact for the current surface. The buffers persist: a
+// pass redraws only the pixels that named a voxel just carved. Each voxel gathers the pixels that name it,
+// inside the silhouette and off its rim only (a rim pixel mixes the person with the backdrop), and only
+// in the views that face it: its normal, from the occupancy gradient, within 75.5° of the direction to
+// the camera (a grazing view's footprint shows surface far from the voxel).
+//
+// A voxel seen by at least min_views cameras is carved when its views disagree: σ, the standard
+// deviation across its views of each view's mean colour (the RMS over R, G, B, in 8-bit levels), above
+// threshold + adaptive·σ_w, where σ_w is the pixels' standard deviation about their own view's mean
+// (pooled over the views). Averaging per view first keeps texture finer than a voxel (a weave, a
+// stripe's edge) from reading as disagreement. The adaptive term (the adaptive threshold of Slabaugh et
+// al. 2004, "Methods for Volumetric Reconstruction of Visual Scenes") keeps the threshold low where the
+// footprint is uniform — a phantom in front of plain cloth sees the same cloth at other shades — and
+// raises it where the footprint straddles an edge, where the views' means differ on the true surface
+// too. All the inconsistent voxels of a pass go at once; the passes repeat until one carves nothing or
+// max_iterations is reached.
 //
 // Kept voxels keep the hull's fractional occupancy; each final surface voxel's mean colour is returned.
 #include "libshared/camera.h"
@@ -27,7 +33,8 @@
 namespace gv {
 
 struct PhotoHullOptions {
-  double threshold = 20;   // σ above which a voxel's colours disagree, 8-bit levels
+  double threshold = 6;    // σ above which a voxel's colours disagree, 8-bit levels,
+  double adaptive = 1;     // plus this many times σ_w, the pixels' own spread within each view
   int min_views = 2;       // a voxel seen by fewer cameras is never carved
   int max_iterations = 64; // passes at most
 };
