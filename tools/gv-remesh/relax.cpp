@@ -11,6 +11,8 @@
 namespace gv::remesh {
 namespace {
 
+constexpr std::size_t kBlock = 256;
+
 // Spherical excess of the triangle a b c (Van Oosterom & Strackee), signed by its orientation.
 double spherical_area(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c) {
   double triple = a.dot(b.cross(c));
@@ -88,14 +90,19 @@ std::vector<Eigen::Vector3d> relax_grid(const OctahedralGrid& grid, std::vector<
       double a = spherical_area(s[t[0]], s[t[1]], s[t[2]]);
       for (int v : t) area[static_cast<std::size_t>(v)] += a;
     }
-    parallel_for(s.size(), [&](std::size_t v) {
-      auto hit = locator.locate(s[v], face[v]);
-      face[v] = hit.face;
-      const auto& t = F[static_cast<std::size_t>(hit.face)];
-      double target = hit.weights[0] * density[t[0]] + hit.weights[1] * density[t[1]] + hit.weights[2] * density[t[2]];
-      double valence = grid.ring_start[v + 1] - grid.ring_start[v];
-      // D_0 / D with D = valence / area: the grid's own density at v.
-      weight[v] = target * area[v] / valence;
+    // In blocks of consecutive vertices (neighbours on the grid), so that a vertex with no triangle from
+    // the previous iteration walks from the one before it.
+    parallel_for((s.size() + kBlock - 1) / kBlock, [&](std::size_t block) {
+      long previous = -1;
+      for (std::size_t v = block * kBlock; v < std::min(s.size(), (block + 1) * kBlock); ++v) {
+        auto hit = locator.locate(s[v], face[v] >= 0 ? face[v] : previous);
+        face[v] = previous = hit.face;
+        const auto& t = F[static_cast<std::size_t>(hit.face)];
+        double target = hit.weights[0] * density[t[0]] + hit.weights[1] * density[t[1]] + hit.weights[2] * density[t[2]];
+        double valence = grid.ring_start[v + 1] - grid.ring_start[v];
+        // D_0 / D with D = valence / area: the grid's own density at v.
+        weight[v] = target * area[v] / valence;
+      }
     });
     parallel_for(s.size(), [&](std::size_t v) {
       Eigen::Vector3d mean = Eigen::Vector3d::Zero();

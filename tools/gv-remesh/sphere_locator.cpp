@@ -24,12 +24,43 @@ Eigen::Vector2d gnomonic(const Eigen::Vector3d& d, int face) {
   return {d[(k + 1) % 3] / axis, d[(k + 2) % 3] / axis};
 }
 
+// For each triangle, the triangle across the edge opposite each corner: the one that holds the edge the
+// other way round (a closed, consistently oriented mesh has exactly one); −1 where none does.
+std::vector<std::array<std::int32_t, 3>> across_edges(const std::vector<std::array<int, 3>>& faces) {
+  int vertices = 0;
+  for (const auto& t : faces) vertices = std::max({vertices, t[0] + 1, t[1] + 1, t[2] + 1});
+  // Directed edges grouped by their first vertex: (second vertex, face).
+  std::vector<std::uint32_t> start(static_cast<std::size_t>(vertices) + 1, 0);
+  for (const auto& t : faces)
+    for (int v : t) ++start[static_cast<std::size_t>(v) + 1];
+  for (std::size_t v = 0; v + 1 < start.size(); ++v) start[v + 1] += start[v];
+  std::vector<std::pair<int, std::int32_t>> edges(start.back());
+  std::vector<std::uint32_t> next(start.begin(), start.end() - 1);
+  for (std::size_t f = 0; f < faces.size(); ++f)
+    for (int k = 0; k < 3; ++k)
+      edges[next[static_cast<std::size_t>(faces[f][k])]++] = {faces[f][(k + 1) % 3], static_cast<std::int32_t>(f)};
+  std::vector<std::array<std::int32_t, 3>> across(faces.size(), {-1, -1, -1});
+  for (std::size_t f = 0; f < faces.size(); ++f)
+    for (int k = 0; k < 3; ++k) {
+      const int from = faces[f][(k + 1) % 3], to = faces[f][(k + 2) % 3];
+      for (std::uint32_t i = start[static_cast<std::size_t>(to)]; i < start[static_cast<std::size_t>(to) + 1]; ++i)
+        if (edges[i].first == from) across[f][static_cast<std::size_t>(k)] = edges[i].second;
+    }
+  return across;
+}
+
 } // namespace
 
 SphereLocator::SphereLocator(const std::vector<Eigen::Vector3d>& sphere, const std::vector<std::array<int, 3>>& faces)
-    : sphere_(sphere), faces_(faces) {
-  // About one triangle per cell over the six faces.
-  cells_ = std::clamp(static_cast<int>(std::sqrt(static_cast<double>(faces.size()) / 6.0)), 1, 1024);
+    : edge_normals_(faces.size()), across_(across_edges(faces)) {
+  for (std::size_t f = 0; f < faces.size(); ++f) {
+    const Eigen::Vector3d &a = sphere[faces[f][0]], &b = sphere[faces[f][1]], &c = sphere[faces[f][2]];
+    edge_normals_[f] = {b.cross(c), c.cross(a), a.cross(b)};
+  }
+  // A cell for every four triangles or so over the six faces. A triangle takes its box of cells, and
+  // gv-sphmap's triangles are long and thin where the map squeezes the surface, so finer cells would
+  // fill the lists with boxes; a query seldom scans a cell anyway, it walks from its neighbour's answer.
+  cells_ = std::clamp(static_cast<int>(std::sqrt(static_cast<double>(faces.size()) / 24.0)), 1, 1024);
   const std::size_t per_face = static_cast<std::size_t>(cells_) * cells_;
   // A spherical triangle that reaches into a face's region (|x_k| ≥ |x|/√3 on its side) with a corner
   // behind the face's plane spans more than 35.26°: only such large triangles take a whole face.
@@ -91,11 +122,10 @@ std::size_t SphereLocator::cell(const Eigen::Vector3d& d) const {
 }
 
 Eigen::Vector3d SphereLocator::weights(long f, const Eigen::Vector3d& d, double& sum) const {
-  const auto& t = faces_[static_cast<std::size_t>(f)];
-  const Eigen::Vector3d &a = sphere_[t[0]], &b = sphere_[t[1]], &c = sphere_[t[2]];
+  const auto& n = edge_normals_[static_cast<std::size_t>(f)];
   // Volumes of the tetrahedra (origin, d, edge): proportional to the barycentric weights of the point
   // where the ray through d meets the plane of a, b, c.
-  Eigen::Vector3d w(d.dot(b.cross(c)), d.dot(c.cross(a)), d.dot(a.cross(b)));
+  Eigen::Vector3d w(d.dot(n[0]), d.dot(n[1]), d.dot(n[2]));
   sum = w.sum();
   return w;
 }
@@ -116,17 +146,32 @@ SphereLocator::Hit SphereLocator::locate(const Eigen::Vector3d& d, long hint) co
     }
   };
   if (hint >= 0) {
-    consider(hint);
-    // Strictly inside: no other triangle can hold d, so the answer is the one the cell would give.
-    if (best_min > 1e-12) return best;
-    best = Hit();
-    best_min = -std::numeric_limits<double>::infinity();
+    // Strictly inside a triangle: no other can hold d, so the answer is the one the cell would give.
+    // The walk steps across the edge of the most negative weight, a few triangles at most between the
+    // neighbouring queries of a row or of a relaxation step; a long one gives way to the cell.
+    long f = hint;
+    for (int step = 0; step < 16; ++step) {
+      double sum = 0;
+      Eigen::Vector3d w = weights(f, d, sum);
+      if (!(sum > 0)) break;
+      w /= sum;
+      Eigen::Index k = 0;
+      if (w.minCoeff(&k) > 1e-12) {
+        best.face = f;
+        best.weights = w;
+        // Renormalised as the cell's answer is below, so that d gets the same bits whichever way it is found.
+        if (step > 0) best.weights /= best.weights.sum();
+        return best;
+      }
+      f = across_[static_cast<std::size_t>(f)][static_cast<std::size_t>(k)];
+      if (f < 0) break;
+    }
   }
   std::size_t c = cell(d);
   for (std::uint32_t i = start_[c]; i < start_[c + 1]; ++i) consider(items_[i]);
   if (best.face < 0 || best_min < -1e-9) {
     // Only a map with gaps or folds (not an embedding) gets here: the closest triangle then stands in.
-    for (long f = 0; f < static_cast<long>(faces_.size()); ++f) consider(f);
+    for (long f = 0; f < static_cast<long>(edge_normals_.size()); ++f) consider(f);
   }
   best.weights = best.weights.cwiseMax(0.0);
   best.weights /= best.weights.sum();
