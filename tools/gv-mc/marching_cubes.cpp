@@ -152,23 +152,36 @@ TriangleSoup marching_cubes(const VoxelGrid& grid, float iso) {
   // where an edge is crossed.
   const Eigen::Vector3i& d = grid.dims;
   const long sx = d.x() + 2, sy = d.y() + 2, sz = d.z() + 2, sxy = sx * sy;
-  std::vector<std::uint8_t> inside(static_cast<std::size_t>(sxy * sz), 0);
+  // Every byte is written once: the padding zero, the grid's voxels in chunks that the compiler turns
+  // into vector compares.
+  std::unique_ptr<std::uint8_t[]> inside(new std::uint8_t[static_cast<std::size_t>(sxy * sz)]);
   // Per padded row (y, z), the first and one past the last voxel inside: most of a person's box is
   // empty, and the cubes of a row need looking at only where one of their four rows has voxels inside
   // (the trimming of Schroeder, Maynard & Geveci's flying edges).
   std::vector<int> row_begin(static_cast<std::size_t>(sy * sz), 0), row_end(row_begin.size(), 0);
+  std::fill_n(&inside[0], sxy, 0);
+  std::fill_n(&inside[(sz - 1) * sxy], sxy, 0);
   parallel_for(static_cast<std::size_t>(d.z()), [&](std::size_t z) {
+    std::uint8_t* layer = &inside[static_cast<long>(z + 1) * sxy];
+    std::fill_n(layer, sx, 0);
+    std::fill_n(layer + (sy - 1) * sx, sx, 0);
     for (int y = 0; y < d.y(); ++y) {
       const float* row = &grid.value[grid.index(0, y, static_cast<int>(z))];
       const long r = static_cast<long>(z + 1) * sy + y + 1;
       std::uint8_t* out = &inside[r * sx + 1];
-      int begin = -1, end = -1;
-      for (int x = 0; x < d.x(); ++x) {
-        const bool in = row[x] > iso;
-        out[x] = in;
-        if (in) end = x + 2, begin = begin < 0 ? x + 1 : begin;
+      out[-1] = out[d.x()] = 0;
+      constexpr int kChunk = 16;
+      int x = 0;
+      for (; x + kChunk <= d.x(); x += kChunk) {
+        std::uint8_t chunk[kChunk];
+        for (int k = 0; k < kChunk; ++k) chunk[k] = row[x + k] > iso;
+        std::copy_n(chunk, kChunk, out + x);
       }
-      if (begin >= 0) row_begin[r] = begin, row_end[r] = end;
+      for (; x < d.x(); ++x) out[x] = row[x] > iso;
+      int begin = 0, end = d.x();
+      while (begin < end && !out[begin]) ++begin;
+      while (end > begin && !out[end - 1]) --end;
+      if (begin < end) row_begin[r] = begin + 1, row_end[r] = end + 1;
     }
   });
   // The cubes of cube row (y, z) that may be crossed: [begin, end).
@@ -179,108 +192,146 @@ TriangleSoup marching_cubes(const VoxelGrid& grid, float iso) {
   };
   std::array<long, 8> corner;
   for (int i = 0; i < 8; ++i) corner[i] = (i & 1) + ((i >> 1) & 1) * sx + ((i >> 2) & 1) * sxy;
-  // Where in edge_vertex the vertex of each cube edge is, relative to 3·p.
-  std::array<long, 12> edge_slot;
-  for (int e = 0; e < 12; ++e) edge_slot[e] = 3 * corner[kEdges[e].a] + kEdges[e].axis;
 
-  // Layer z's cubes own their triangles and the vertices they own by their case, numbered in scan
-  // order. Counting first, then filling at offsets from the layers' prefix sums, makes the output the
-  // same whatever the thread count, without a map from edges to vertices.
-  std::vector<std::uint8_t> cube_case(inside.size());
+  // Layer z's crossed cubes (neither all inside nor all outside) own their triangles and the vertices
+  // they own by their case (the crossed edges that leave their lowest corner towards +x, +y, +z, then
+  // their loop centres), numbered in scan order. Counting first, then filling at offsets from the layers'
+  // prefix sums, makes the output the same whatever the thread count, without a map from edges to
+  // vertices; the interior of the body, all inside, is passed over once. Each layer keeps only its
+  // crossed cubes, in scan order, with the number of their first vertex within the layer: a cube finds
+  // the vertices of its neighbours' edges by walking the lists of the four rows it touches alongside its
+  // own, as flying edges walks its edge rows, and nothing of the size of the grid is allocated but the
+  // inside bits.
+  struct Layer {
+    std::vector<long> cube;               // padded voxel of each crossed cube
+    std::vector<int> first;               // its first vertex's number within the layer
+    std::vector<std::uint8_t> cases;      // its case
+    std::vector<int> row_begin, row_end;  // per cube row y, its crossed cubes' range in the lists
+  };
+  std::vector<Layer> layers(static_cast<std::size_t>(sz));
   std::vector<long> layer_vertices(static_cast<std::size_t>(sz), 0), layer_triangles(layer_vertices.size(), 0);
-  parallel_for(static_cast<std::size_t>(sz - 1), [&](std::size_t layer) {
-    const long z = static_cast<long>(layer);
-    long vertices = 0, triangles = 0;
+  parallel_for(static_cast<std::size_t>(sz - 1), [&](std::size_t index) {
+    const long z = static_cast<long>(index);
+    Layer& layer = layers[index];
+    layer.row_begin.assign(static_cast<std::size_t>(sy), 0);
+    layer.row_end.assign(static_cast<std::size_t>(sy), 0);
+    std::vector<std::uint8_t> column(static_cast<std::size_t>(sx + 1)), cases(static_cast<std::size_t>(sx));
+    int vertices = 0;
+    long triangles = 0;
     for (long y = 0; y < sy - 1; ++y) {
       long begin, end;
       cube_range(y, z, begin, end);
-      const long row = (z * sy + y) * sx;
-      const std::uint8_t *r0 = &inside[row], *r1 = r0 + sx, *r2 = r0 + sxy, *r3 = r2 + sx;
-      // The case of a cube from the inside bits of its two columns of four corners.
-      auto column = [&](long x) { return r0[x] | r1[x] << 2 | r2[x] << 4 | r3[x] << 6; };
-      int low = begin < end ? column(begin) : 0;
-      for (long x = begin; x < end; ++x) {
-        const int high = column(x + 1), c = low | high << 1;
-        low = high;
-        cube_case[row + x] = static_cast<std::uint8_t>(c);
-        vertices += flat.owned[c];
-        triangles += flat.triangles[c];
+      layer.row_begin[y] = static_cast<int>(layer.cube.size());
+      if (begin < end) {
+        const long row = (z * sy + y) * sx;
+        const std::uint8_t *r0 = &inside[row], *r1 = r0 + sx, *r2 = r0 + sxy, *r3 = r2 + sx;
+        // The inside bits of each column of four corners, then each cube's case from its two columns.
+        for (long x = begin; x <= end; ++x)
+          column[x] = static_cast<std::uint8_t>(r0[x] | r1[x] << 2 | r2[x] << 4 | r3[x] << 6);
+        for (long x = begin; x < end; ++x) cases[x] = static_cast<std::uint8_t>(column[x] | column[x + 1] << 1);
+        for (long x = begin; x < end; ++x) {
+          const int c = cases[x];
+          if (c == 0 || c == 255) continue;
+          layer.cube.push_back(row + x);
+          layer.first.push_back(vertices);
+          layer.cases.push_back(static_cast<std::uint8_t>(c));
+          vertices += flat.owned[c];
+          triangles += flat.triangles[c];
+        }
       }
+      layer.row_end[y] = static_cast<int>(layer.cube.size());
     }
-    layer_vertices[layer + 1] = vertices;
-    layer_triangles[layer + 1] = triangles;
+    layer_vertices[index + 1] = vertices;
+    layer_triangles[index + 1] = triangles;
   });
   for (std::size_t z = 1; z < layer_vertices.size(); ++z) {
     layer_vertices[z] += layer_vertices[z - 1];
     layer_triangles[z] += layer_triangles[z - 1];
   }
+  // The number, within cube c's own vertices, of its vertex on the edge along axis (when crossed).
+  std::array<std::array<std::uint8_t, 3>, 256> rank{};
+  for (int c = 0; c < 256; ++c)
+    for (int axis = 0, n = 0; axis < 3; ++axis) {
+      rank[c][axis] = static_cast<std::uint8_t>(n);
+      n += (c & 1) != ((c >> (1 << axis)) & 1);
+    }
 
   TriangleSoup soup;
   soup.vertices.resize(static_cast<std::size_t>(layer_vertices.back()));
   soup.triangles.resize(static_cast<std::size_t>(layer_triangles.back()));
-  // Vertex numbers by padded voxel and axis (3·p + axis), then by cube for loop centres; only the
-  // entries of crossed edges and of cubes with centres are ever written or read.
-  std::unique_ptr<int[]> edge_vertex(new int[static_cast<std::size_t>(3 * sxy * sz)]);
-  std::unique_ptr<int[]> centre_vertex(new int[static_cast<std::size_t>(sxy * sz)]);
   auto value = [&](long x, long y, long z) {
     if (x < 1 || y < 1 || z < 1 || x > d.x() || y > d.y() || z > d.z()) return 0.0f;
     return grid.value[grid.index(static_cast<int>(x - 1), static_cast<int>(y - 1), static_cast<int>(z - 1))];
   };
-  // Where the iso value crosses the edge from padded voxel (x, y, z) along axis, kept 1% inside it so
-  // that no triangle collapses.
-  auto edge_position = [&](long x, long y, long z, int axis) {
-    const Eigen::Vector3d a(static_cast<double>(x), static_cast<double>(y), static_cast<double>(z));
-    const float va = value(x, y, z);
+  // Where the iso value crosses the edge from padded voxel (x, y, z), of value va, along axis, kept 1%
+  // inside it so that no triangle collapses.
+  auto edge_position = [&](long x, long y, long z, float va, int axis) {
     const float vb = value(x + (axis == 0), y + (axis == 1), z + (axis == 2));
     const double s = std::clamp(static_cast<double>(iso - va) / (vb - va), 0.01, 0.99);
-    Eigen::Vector3d v = a - Eigen::Vector3d::Ones();
+    Eigen::Vector3d v(static_cast<double>(x - 1), static_cast<double>(y - 1), static_cast<double>(z - 1));
     v[axis] += s;
     return Eigen::Vector3d(grid.origin + grid.voxel * v);
   };
-  // Calls f(x, y, p) for layer z's cubes that may be crossed, in scan order; p is the cube's padded voxel.
-  auto for_each_cube = [&](long z, auto&& f) {
+  parallel_for(static_cast<std::size_t>(sz - 1), [&](std::size_t index) {
+    const long z = static_cast<long>(index);
+    const Layer& layer = layers[index];
+    long next_triangle = layer_triangles[index];
     for (long y = 0; y < sy - 1; ++y) {
-      long begin, end;
-      cube_range(y, z, begin, end);
-      const long row = (z * sy + y) * sx;
-      for (long x = begin; x < end; ++x) f(x, y, row + x);
+      // Cursors into the crossed cubes of rows (y, z), (y + 1, z), (y, z + 1), (y + 1, z + 1), by a
+      // corner's y and z bits; each moves forward only, as this row's cubes do, and the owner of an
+      // edge at corner a is the cube at the cursor of a's row or the next one. The last padded row and
+      // layer hold no crossed cubes.
+      std::array<const Layer*, 4> near{};
+      std::array<int, 4> cursor{};
+      for (int k = 0; k < 4; ++k) {
+        near[k] = &layers[index + (k >> 1)];
+        const long r = y + (k & 1);
+        cursor[k] = r < sy - 1 && index + (k >> 1) < static_cast<std::size_t>(sz - 1) ? near[k]->row_begin[r] : 0;
+      }
+      for (int i = layer.row_begin[y]; i < layer.row_end[y]; ++i) {
+        const long p = layer.cube[i];
+        const int c = layer.cases[i];
+        const long x = p - (z * sy + y) * sx;
+        int next = static_cast<int>(layer_vertices[index]) + layer.first[i];
+        const int first = next;
+        if (flat.owned[c] != 0) {
+          const float va = value(x, y, z);
+          for (int axis = 0; axis < 3; ++axis)
+            if ((c & 1) != ((c >> (1 << axis)) & 1)) soup.vertices[next++] = edge_position(x, y, z, va, axis);
+          for (const auto& loop : table[c].centred_loops) {
+            Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+            for (int e : loop) {
+              const int a = kEdges[e].a;
+              const long ax = x + (a & 1), ay = y + ((a >> 1) & 1), az = z + ((a >> 2) & 1);
+              sum += edge_position(ax, ay, az, value(ax, ay, az), kEdges[e].axis);
+            }
+            soup.vertices[next++] = sum / static_cast<double>(loop.size());
+          }
+        }
+        // Each cursor at the first crossed cube of its row at or after this cube's x.
+        for (int k = 0; k < 4; ++k) {
+          const long here = p + (k & 1) * sx + (k >> 1) * sxy;
+          while (cursor[k] < static_cast<int>(near[k]->cube.size()) && near[k]->cube[cursor[k]] < here) ++cursor[k];
+        }
+        const int centres = first + flat.owned[c] - flat.centres[c];
+        for (int t = flat.first[c]; t < flat.first[c + 1]; ++t) {
+          auto& out = soup.triangles[static_cast<std::size_t>(next_triangle++)];
+          for (int k = 0; k < 3; ++k) {
+            const int s = flat.slot[3 * t + k];
+            if (s >= 12) {
+              out[k] = centres + s - 12;
+              continue;
+            }
+            // The edge's owner: the cube at corner a, which is crossed, as the edge is.
+            const int a = kEdges[s].a, row = a >> 1;
+            const long q = p + corner[a];
+            const Layer& owner = *near[row];
+            const int j = cursor[row] + (owner.cube[cursor[row]] < q);
+            out[k] = static_cast<int>(layer_vertices[index + (a >> 2)]) + owner.first[j] + rank[owner.cases[j]][kEdges[s].axis];
+          }
+        }
+      }
     }
-  };
-  parallel_for(static_cast<std::size_t>(sz - 1), [&](std::size_t layer) {
-    const long z = static_cast<long>(layer);
-    int next = static_cast<int>(layer_vertices[layer]);
-    for_each_cube(z, [&](long x, long y, long p) {
-      const int c = cube_case[p];
-      if (flat.owned[c] == 0) return;
-      for (int axis = 0; axis < 3; ++axis)
-        if ((c & 1) != ((c >> (1 << axis)) & 1)) {
-          soup.vertices[next] = edge_position(x, y, z, axis);
-          edge_vertex[3 * p + axis] = next++;
-        }
-      if (flat.centres[c] == 0) return;
-      centre_vertex[p] = next;
-      for (const auto& loop : table[c].centred_loops) {
-        Eigen::Vector3d sum = Eigen::Vector3d::Zero();
-        for (int e : loop) {
-          const int a = kEdges[e].a;
-          sum += edge_position(x + (a & 1), y + ((a >> 1) & 1), z + ((a >> 2) & 1), kEdges[e].axis);
-        }
-        soup.vertices[next++] = sum / static_cast<double>(loop.size());
-      }
-    });
-  });
-  parallel_for(static_cast<std::size_t>(sz - 1), [&](std::size_t layer) {
-    long next = layer_triangles[layer];
-    for_each_cube(static_cast<long>(layer), [&](long, long, long p) {
-      const int c = cube_case[p];
-      for (int t = flat.first[c]; t < flat.first[c + 1]; ++t) {
-        auto& out = soup.triangles[next++];
-        for (int k = 0; k < 3; ++k) {
-          const int s = flat.slot[3 * t + k];
-          out[k] = s < 12 ? edge_vertex[3 * p + edge_slot[s]] : centre_vertex[p] + s - 12;
-        }
-      }
-    });
   });
   return soup;
 }
