@@ -30,8 +30,7 @@ the key cannot tell from the backdrop by brightness or chroma alone, such as dar
 wall or clothes shaded towards the floor's colour, and drops thin wall structures the key attached to
 the person. Dark pixels within *--dark-reach* of the band's width (by default the whole band) start as
 probable person, so that the person's colour model holds its dark parts, such as hair that the key gave
-to a dark wall; the colour models compare colours under a tone curve
-(*--gamma*) that lifts the shadows. Large windows are cut at a reduced scale (*--pixels*). The image
+to a dark wall; the colour models compare colours under a tone curve (*--gamma*) that lifts the shadows. Large windows are cut at a reduced scale (*--pixels*). The image
 border, where the backdrop was read, stays backdrop unless the key saw the person there.
 
 GrabCut's smoothness term can carry the person across a patch of backdrop that the person encloses, such
@@ -112,8 +111,8 @@ border is, rather than written as an empty or full mask.
 
 *--pixels* _N_
 	GrabCut windows larger than this many pixels are cut at a reduced scale and the outline is
-	interpolated back (default 150000); larger values are slower and a little sharper (at 100000 a
-	1024×768 view keys in about a quarter less time, and thin dark hair is lost more often).
+	interpolated back (default 150000); larger values are slower and a little sharper, and lose thin
+	dark hair against a dark wall less often.
 
 *--grow* _PIXELS_
 	Dilate the final mask by this radius (default 0).
