@@ -9,8 +9,13 @@
 //       lowest and highest intersection over union.
 //   reconstruction_bench carve NAME CAPTURE MOTION FRAME VOXEL OUTDIR [THREADS]
 //       the visual hull of the frame at VOXEL metres and its Marching Cubes surface, timed in process
-//       (wall and CPU seconds), with the dense occupancy (OUTDIR/occupancy.npy, float32 z×y×x) and the
-//       scene (OUTDIR/scene.json: grid placement, cameras, mask files) written for the peer programs.
+//       on THREADS threads (wall and CPU seconds, the quickest of three runs), with the dense occupancy
+//       (OUTDIR/occupancy.npy, float32 z×y×x) and the scene (OUTDIR/scene.json: grid placement, cameras,
+//       mask files) written for the peer programs. The rows say what each time holds: the masks' PNG
+//       decoding (gv_read_masks), the hull from masks in memory with the box from the silhouette cones
+//       (gv_hull_masks_in_memory, the figure beside Open3D's carve, whose masks are in memory too and
+//       whose grid is made beforehand), that box alone and the carve in a given box, writing the VDB,
+//       and Marching Cubes on the dense grid (gv_marching_cubes, beside VTK's flying edges).
 #include "bench/bench_rows.h"
 #include "formats/capture.h"
 #include "formats/mesh.h"
@@ -169,7 +174,7 @@ int carve(const std::string& name, const std::string& dir, const std::string& mo
   std::filesystem::create_directories(out);
   const gv::Capture capture(dir);
   std::vector<cv::Mat> masks(capture.rig().cameras.size());
-  best_of(name + "/hull_read_masks", [&] {
+  best_of(name + "/gv_read_masks", [&] {
     gv::parallel_for(masks.size(), [&](std::size_t c) { masks[c] = capture.mask(motion, static_cast<int>(c), frame); });
   });
   gv::HullOptions options;
@@ -177,15 +182,15 @@ int carve(const std::string& name, const std::string& dir, const std::string& mo
   // The whole of visual_hull, which the peer's row is compared with, then its phases apart: the box
   // from the silhouette cones, then the carve in that box.
   gv::VoxelGrid hull;
-  best_of(name + "/hull", [&] { hull = gv::visual_hull(capture.rig(), masks, options); });
+  best_of(name + "/gv_hull_masks_in_memory", [&] { hull = gv::visual_hull(capture.rig(), masks, options); });
   gv::HullOptions boxed = options;
-  best_of(name + "/hull_box", [&] { boxed.box = gv::silhouette_box(capture.rig(), masks, 0, true); });
-  best_of(name + "/hull_carve", [&] { gv::visual_hull(capture.rig(), masks, boxed); });
-  best_of(name + "/hull_write", [&] { gv::write_volume(gv::volume_from_grid(hull), out + "/hull.vdb"); });
+  best_of(name + "/gv_hull_box", [&] { boxed.box = gv::silhouette_box(capture.rig(), masks, 0, true); });
+  best_of(name + "/gv_hull_carve_in_box", [&] { gv::visual_hull(capture.rig(), masks, boxed); });
+  best_of(name + "/gv_hull_write_vdb", [&] { gv::write_volume(gv::volume_from_grid(hull), out + "/hull.vdb"); });
   row(name + "/voxels", static_cast<double>(hull.value.size()), "");
   row(name + "/occupied", static_cast<double>(hull.occupied()), "");
   gv::TriangleSoup soup;
-  best_of(name + "/marching_cubes", [&] { soup = gv::marching_cubes(hull, 0.5f); });
+  best_of(name + "/gv_marching_cubes", [&] { soup = gv::marching_cubes(hull, 0.5f); });
   // gv-mc's genus-0 repair of the same occupancy, which the peer does not do, timed apart.
   gv::VoxelGrid repaired = hull;
   Clock genus_clock;
