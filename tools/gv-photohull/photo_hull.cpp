@@ -9,6 +9,7 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <iterator>
 #include <limits>
 #include <string>
 
@@ -101,6 +102,7 @@ struct View {
   std::vector<std::int32_t> item;       // grid index of the nearest surface voxel per pixel, −1 for none
   std::vector<float> depth;             // camera-space z of that voxel's centre
   std::vector<unsigned char> dirty;     // per pixel: to be redrawn
+  std::vector<std::size_t> redrawn;     // the dirty pixels, in order
   std::vector<unsigned char> dirty_tile; // per kTile×kTile block of pixels: holds a dirty pixel
   int tiles_x = 0;
   std::vector<unsigned char> core;      // per pixel of the rectangle: inside the silhouette, not on its rim
@@ -138,6 +140,8 @@ void place(View& view, const VoxelGrid& hull, const Eigen::Vector3i& lo, const E
   view.item.assign(pixels, -1);
   view.depth.assign(pixels, std::numeric_limits<float>::infinity());
   view.dirty.assign(pixels, 1);
+  view.redrawn.resize(pixels);
+  for (std::size_t i = 0; i < pixels; ++i) view.redrawn[i] = i;
   view.core.assign(pixels, 0);
   const cv::Mat& mask = *view.mask;
   auto person = [&](int x, int y) { return x >= 0 && y >= 0 && x < mask.cols && y < mask.rows && mask.at<unsigned char>(y, x) >= 128; };
@@ -177,18 +181,18 @@ bool project_cube(const Camera& camera, const Eigen::Matrix<double, 3, 4>& P, co
 // Returns whether there is any.
 bool mark_carved(View& view, const VoxelGrid& grid) {
   const int w = view.x1 - view.x0 + 1;
-  std::fill(view.dirty.begin(), view.dirty.end(), 0);
+  for (const std::size_t i : view.redrawn) view.dirty[i] = 0;
+  view.redrawn.clear();
   std::fill(view.dirty_tile.begin(), view.dirty_tile.end(), 0);
-  bool any = false;
   for (std::size_t i = 0; i < view.item.size(); ++i) {
     const std::int32_t v = view.item[i];
     if (v < 0 || occupied(grid.value[static_cast<std::size_t>(v)])) continue;
     view.item[i] = -1, view.depth[i] = std::numeric_limits<float>::infinity(), view.dirty[i] = 1;
+    view.redrawn.push_back(i);
     const int x = static_cast<int>(i % static_cast<std::size_t>(w)), y = static_cast<int>(i / static_cast<std::size_t>(w));
     view.dirty_tile[static_cast<std::size_t>(y / kTile) * view.tiles_x + x / kTile] = 1;
-    any = true;
   }
-  return any;
+  return !view.redrawn.empty();
 }
 
 // Whether the pixel rectangle [x0, x1] × [y0, y1] of the image (inside the view's rectangle) meets a
@@ -210,8 +214,22 @@ void redraw(View& view, const VoxelGrid& grid, const std::vector<std::size_t>& s
   const double half = grid.voxel / 2;
   std::array<Eigen::Vector2d, 8> corners;
   std::array<Eigen::Vector2d, 16> hull;
+  // Without distortion a cube's image lies within r pixels of its centre's, r = f·ρ·√(1 + |a|²) / (z − ρ)
+  // for the bounding sphere's radius ρ, the centre's depth z and normalised image position a, f bounding
+  // K's stretch: most voxels are passed over on that alone.
+  const double rho = half * std::sqrt(3.0), focal = camera.K.topLeftCorner<2, 2>().norm();
   for (const std::size_t v : surface) {
     const Eigen::Vector3d X = voxel_centre(grid, v);
+    if (!camera.has_distortion()) {
+      const Eigen::Vector3d h = P.leftCols<3>() * X + P.col(3), x = camera.to_camera(X);
+      if (x.z() > rho && h.z() > 0) {
+        const double r = focal * rho * std::sqrt(1 + (x.x() * x.x() + x.y() * x.y()) / (x.z() * x.z())) / (x.z() - rho) + 1;
+        const double px = h.x() / h.z(), py = h.y() / h.z();
+        const int x0 = std::max(view.x0, static_cast<int>(std::ceil(px - r))), x1 = std::min(view.x1, static_cast<int>(std::floor(px + r)));
+        const int y0 = std::max(view.y0, static_cast<int>(std::ceil(py - r))), y1 = std::min(view.y1, static_cast<int>(std::floor(py + r)));
+        if (x1 < x0 || y1 < y0 || !meets_dirty(view, x0, y0, x1, y1)) continue;
+      }
+    }
     if (!project_cube(camera, P, X, half, corners)) continue;
     double lo_x = corners[0].x(), hi_x = lo_x, lo_y = corners[0].y(), hi_y = lo_y;
     for (int k = 1; k < 8; ++k) {
@@ -236,36 +254,21 @@ void redraw(View& view, const VoxelGrid& grid, const std::vector<std::size_t>& s
   }
 }
 
-// Gathers, per surface voxel, the colours of the pixels that name it. A view within acos(kGrazing) of a
-// voxel's tangent plane sees, through the voxel's footprint, surface points far from it: its colours are
-// evidence of nothing. The voxel still occludes in that view. slot: the surface index of each grid voxel.
-constexpr double kGrazing = 0.25;
-
-void gather(const View& view, const VoxelGrid& grid, const std::vector<std::size_t>& surface,
-            const std::vector<std::int32_t>& slot, const std::vector<Eigen::Vector3d>& normals,
-            std::vector<Gathered>& gathered) {
-  std::fill(gathered.begin(), gathered.end(), Gathered{});
-  std::vector<unsigned char> facing(surface.size());
-  const Eigen::Vector3d eye = view.camera->centre();
-  for (std::size_t s = 0; s < surface.size(); ++s)
-    facing[s] = normals[s].isZero() || normals[s].dot((eye - voxel_centre(grid, surface[s])).normalized()) >= kGrazing;
+// Adds the colours of the redrawn pixels to the sums of the voxels that they now name (gathered is
+// indexed by the voxels' ids). The other pixels still name the voxels whose sums hold them already; the
+// sums of a carved voxel are never read again.
+void gather(const View& view, const std::vector<std::int32_t>& id, std::vector<Gathered>& gathered) {
   const int w = view.x1 - view.x0 + 1;
-  for (int y = view.y0; y <= view.y1; ++y) {
-    const unsigned char* core = view.core.data() + static_cast<std::size_t>(y - view.y0) * w;
-    const cv::Vec3b* image = view.image->ptr<cv::Vec3b>(y);
-    const std::int32_t* item = view.item.data() + static_cast<std::size_t>(y - view.y0) * w;
-    for (int x = view.x0; x <= view.x1; ++x) {
-      const std::int32_t v = item[x - view.x0];
-      if (v < 0 || !core[x - view.x0]) continue;
-      const std::int32_t s = slot[static_cast<std::size_t>(v)];
-      if (s < 0 || !facing[static_cast<std::size_t>(s)]) continue;
-      const cv::Vec3b& bgr = image[x];
-      Gathered& g = gathered[static_cast<std::size_t>(s)];
-      ++g.n;
-      for (int c = 0; c < 3; ++c) {
-        g.sum[c] += bgr[2 - c];
-        g.squares[c] += bgr[2 - c] * bgr[2 - c];
-      }
+  for (const std::size_t i : view.redrawn) {
+    const std::int32_t v = view.item[i];
+    if (v < 0 || !view.core[i]) continue;
+    const int x = view.x0 + static_cast<int>(i % static_cast<std::size_t>(w)), y = view.y0 + static_cast<int>(i / static_cast<std::size_t>(w));
+    const cv::Vec3b& bgr = view.image->at<cv::Vec3b>(y, x);
+    Gathered& g = gathered[static_cast<std::size_t>(id[static_cast<std::size_t>(v)])];
+    ++g.n;
+    for (int c = 0; c < 3; ++c) {
+      g.sum[c] += bgr[2 - c];
+      g.squares[c] += bgr[2 - c] * bgr[2 - c];
     }
   }
 }
@@ -277,17 +280,23 @@ struct Consistency {
   Eigen::Vector3f mean = Eigen::Vector3f::Zero();
 };
 
-// Each view's footprint is first averaged, so that texture finer than a voxel (a weave, a stripe edge
-// crossing it) is not mistaken for disagreement; what is left is whether the views see the same colour.
-Consistency consistency(const std::vector<std::vector<Gathered>>& per_camera, std::size_t s) {
+// A view within acos(kGrazing) of a voxel's tangent plane sees, through the voxel's footprint, surface
+// points far from it: its colours are evidence of nothing. The voxel still occludes in that view.
+constexpr double kGrazing = 0.25;
+
+// The views of the voxel with the given id, centre X and normal, that face it. Each view's footprint is
+// first averaged, so that texture finer than a voxel (a weave, a stripe edge crossing it) is not
+// mistaken for disagreement; what is left is whether the views see the same colour.
+Consistency consistency(const std::vector<std::vector<Gathered>>& per_camera, const std::vector<Eigen::Vector3d>& eyes,
+                        std::size_t voxel_id, const Eigen::Vector3d& X, const Eigen::Vector3d& normal) {
   Consistency out;
   std::int64_t n = 0;
   std::array<std::int64_t, 3> sum{};
   double residual = 0; // sum over views, pixels and channels of the squared difference from the view's mean
   Eigen::Vector3d mean_of_means = Eigen::Vector3d::Zero(), squares_of_means = Eigen::Vector3d::Zero();
-  for (const auto& camera : per_camera) {
-    const Gathered& g = camera[s];
-    if (g.n == 0) continue;
+  for (std::size_t k = 0; k < per_camera.size(); ++k) {
+    const Gathered& g = per_camera[k][voxel_id];
+    if (g.n == 0 || !(normal.isZero() || normal.dot((eyes[k] - X).normalized()) >= kGrazing)) continue;
     ++out.views;
     n += g.n;
     for (int c = 0; c < 3; ++c) {
@@ -353,6 +362,44 @@ void check_hull_fits(const std::vector<Camera>& cameras, const std::vector<cv::M
                         std::to_string(static_cast<int>(std::lround(100 * fraction))) + "% of the time");
 }
 
+// After the voxels `carved` (in index order) went: their occupied 6-neighbours that were interior join
+// the surface (`fresh`), and every surface voxel within their 3×3×3 neighbourhoods needs its normal again
+// (`renormal`, the fresh ones included). surface stays in index order. id ≥ 0 marks a voxel that has
+// been on the surface.
+void update_surface(const VoxelGrid& grid, const std::vector<std::size_t>& carved, const std::vector<std::int32_t>& id,
+                    std::vector<std::size_t>& surface, std::vector<std::size_t>& fresh, std::vector<std::size_t>& renormal) {
+  const Eigen::Vector3i d = grid.dims;
+  const auto nx = static_cast<std::size_t>(d.x()), ny = static_cast<std::size_t>(d.y());
+  fresh.clear(), renormal.clear();
+  for (const std::size_t v : carved) {
+    const Eigen::Vector3i p(static_cast<int>(v % nx), static_cast<int>((v / nx) % ny), static_cast<int>(v / (nx * ny)));
+    for (int dz = -1; dz <= 1; ++dz)
+      for (int dy = -1; dy <= 1; ++dy)
+        for (int dx = -1; dx <= 1; ++dx) {
+          const Eigen::Vector3i u = p + Eigen::Vector3i(dx, dy, dz);
+          if ((u.array() < 0).any() || (u.array() >= d.array()).any()) continue;
+          const std::size_t i = grid.index(u.x(), u.y(), u.z());
+          if (!occupied(grid.value[i])) continue;
+          if (id[i] < 0 && std::abs(dx) + std::abs(dy) + std::abs(dz) == 1) fresh.push_back(i);
+          renormal.push_back(i);
+        }
+  }
+  auto unique_sorted = [](std::vector<std::size_t>& list) {
+    std::sort(list.begin(), list.end());
+    list.erase(std::unique(list.begin(), list.end()), list.end());
+  };
+  unique_sorted(fresh);
+  // The neighbours that are neither on the surface nor fresh are interior: their normals are not needed.
+  std::vector<std::size_t> kept;
+  std::set_difference(surface.begin(), surface.end(), carved.begin(), carved.end(), std::back_inserter(kept));
+  surface.clear();
+  std::merge(kept.begin(), kept.end(), fresh.begin(), fresh.end(), std::back_inserter(surface));
+  unique_sorted(renormal);
+  std::vector<std::size_t> on_surface;
+  std::set_intersection(renormal.begin(), renormal.end(), surface.begin(), surface.end(), std::back_inserter(on_surface));
+  renormal.swap(on_surface);
+}
+
 } // namespace
 
 PhotoHull photo_hull(const std::vector<Camera>& cameras, const std::vector<cv::Mat>& images,
@@ -377,36 +424,44 @@ PhotoHull photo_hull(const std::vector<Camera>& cameras, const std::vector<cv::M
   out.grid = hull;
   if (hull.value.size() > static_cast<std::size_t>(std::numeric_limits<std::int32_t>::max()))
     throw Error("", "the hull has more voxels than an item buffer can name");
-  std::vector<std::size_t> surface;
-  std::vector<Consistency> judged;
-  std::vector<std::int32_t> slot(hull.value.size(), -1);
+  std::vector<Eigen::Vector3d> eyes;
+  for (const Camera& camera : cameras) eyes.push_back(camera.centre());
+  // Every voxel that has been on the surface has an id, in the order it got there, for its normal and
+  // its sums per camera, which the passes update only where they change.
+  std::vector<std::int32_t> id(hull.value.size(), -1);
+  std::vector<Eigen::Vector3d> normal;
   std::vector<std::vector<Gathered>> per_camera(cameras.size());
+  std::vector<std::size_t> surface = surface_voxels(out.grid), fresh = surface, renormal = surface;
+  std::vector<Consistency> judged;
   for (;;) {
-    for (const std::size_t v : surface) slot[v] = -1;
-    surface = surface_voxels(out.grid);
-    for (std::size_t s = 0; s < surface.size(); ++s) slot[surface[s]] = static_cast<std::int32_t>(s);
-    std::vector<Eigen::Vector3d> normals(surface.size());
-    parallel_for(surface.size(), [&](std::size_t s) { normals[s] = voxel_normal(out.grid, surface[s]); });
+    for (const std::size_t v : fresh) id[v] = static_cast<std::int32_t>(normal.size()), normal.emplace_back();
+    parallel_for(renormal.size(), [&](std::size_t k) {
+      normal[static_cast<std::size_t>(id[renormal[k]])] = voxel_normal(out.grid, renormal[k]);
+    });
     parallel_for(views.size(), [&](std::size_t c) {
+      per_camera[c].resize(normal.size());
       if (out.iterations == 0 || mark_carved(views[c], out.grid)) redraw(views[c], out.grid, surface);
-      per_camera[c].resize(surface.size());
-      gather(views[c], out.grid, surface, slot, normals, per_camera[c]);
+      gather(views[c], id, per_camera[c]);
     });
     judged.assign(surface.size(), {});
-    parallel_for(surface.size(), [&](std::size_t s) { judged[s] = consistency(per_camera, s); });
+    parallel_for(surface.size(), [&](std::size_t s) {
+      const std::size_t v = surface[s];
+      judged[s] = consistency(per_camera, eyes, static_cast<std::size_t>(id[v]), voxel_centre(out.grid, v),
+                              normal[static_cast<std::size_t>(id[v])]);
+    });
     if (out.iterations == options.max_iterations) break;
     ++out.iterations;
-    long carved = 0;
+    std::vector<std::size_t> carved;
     for (std::size_t s = 0; s < surface.size(); ++s)
-      if (judged[s].views >= options.min_views && judged[s].sigma > options.threshold + options.adaptive * judged[s].within) {
-        out.grid.value[surface[s]] = 0;
-        ++carved;
-      }
-    out.carved += carved;
-    if (carved == 0) {
+      if (judged[s].views >= options.min_views && judged[s].sigma > options.threshold + options.adaptive * judged[s].within)
+        carved.push_back(surface[s]);
+    if (carved.empty()) {
       out.converged = true;
       break;
     }
+    out.carved += static_cast<long>(carved.size());
+    for (const std::size_t v : carved) out.grid.value[v] = 0;
+    update_surface(out.grid, carved, id, surface, fresh, renormal);
   }
   // The last judgement was of the final surface: its means are the colours.
   out.colour.assign(out.grid.value.size(), Eigen::Vector3f::Zero());
