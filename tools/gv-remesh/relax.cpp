@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 
 namespace gv::remesh {
 namespace {
@@ -84,6 +85,9 @@ std::vector<Eigen::Vector3d> relax_grid(const OctahedralGrid& grid, std::vector<
   std::vector<long> face(static_cast<std::size_t>(V), -1);
   std::vector<double> weight(static_cast<std::size_t>(V)), area(static_cast<std::size_t>(V));
   std::vector<Eigen::Vector3d> next(s.size());
+  // A uniform target (gv-remesh's default, D_0 = D^0) is the same wherever a vertex lies: no need to
+  // find the mesh triangle under it.
+  const bool uniform = std::adjacent_find(density.begin(), density.end(), std::not_equal_to<>()) == density.end();
   for (int iteration = 0; iteration < options.iterations; ++iteration) {
     std::fill(area.begin(), area.end(), 0.0);
     for (const auto& t : grid.triangles) {
@@ -95,10 +99,13 @@ std::vector<Eigen::Vector3d> relax_grid(const OctahedralGrid& grid, std::vector<
     parallel_for((s.size() + kBlock - 1) / kBlock, [&](std::size_t block) {
       long previous = -1;
       for (std::size_t v = block * kBlock; v < std::min(s.size(), (block + 1) * kBlock); ++v) {
-        auto hit = locator.locate(s[v], face[v] >= 0 ? face[v] : previous);
-        face[v] = previous = hit.face;
-        const auto& t = F[static_cast<std::size_t>(hit.face)];
-        double target = hit.weights[0] * density[t[0]] + hit.weights[1] * density[t[1]] + hit.weights[2] * density[t[2]];
+        double target = density.empty() ? 0.0 : density[0];
+        if (!uniform) {
+          auto hit = locator.locate(s[v], face[v] >= 0 ? face[v] : previous);
+          face[v] = previous = hit.face;
+          const auto& t = F[static_cast<std::size_t>(hit.face)];
+          target = hit.weights[0] * density[t[0]] + hit.weights[1] * density[t[1]] + hit.weights[2] * density[t[2]];
+        }
         double valence = grid.ring_start[v + 1] - grid.ring_start[v];
         // D_0 / D with D = valence / area: the grid's own density at v.
         weight[v] = target * area[v] / valence;
