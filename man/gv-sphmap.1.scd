@@ -19,10 +19,13 @@ triangle ever flips.
 
 Every time the mesh has grown by *--growth*, and once more at full resolution, the vertices are moved to
 lower the L2 stretch of the current mesh (Sander et al. 2001, as Praun & Hoppe optimise it), each move kept
-inside the vertex's kernel. This gives every part of the surface room on the sphere in proportion to its
-area before its finer vertices arrive, which is what lets narrow limbs survive; on meshes with evenly spaced
-vertices, such as marching-cubes output, it is also what makes the sampling density of the paper's Eq. 1
-uniform. Sweeps of the paper's density energy itself (Eqs. 2-3 with D0 = 1) may follow
+inside the vertex's kernel. At a coarse level each face stands for the surface of the vertices collapsed
+into its corners. This gives every part of the surface room on the sphere in proportion to its area before
+its finer vertices arrive, which is what lets narrow limbs survive; on meshes with evenly spaced vertices,
+such as marching-cubes output, it is also what makes the sampling density of the paper's Eq. 1 uniform.
+At full resolution the energy is by default the L4 norm of the stretch (*--final-norm*), which weighs the
+most stretched faces more: where the map stretches the surface most, a geometry image's samples lie
+furthest apart, and there, in the folds between the limbs and the body, its surface cuts corners. Sweeps of the paper's density energy itself (Eqs. 2-3 with D0 = 1) may follow
 (*--density-sweeps*); they are off by default, the stretch optimisation alone giving a density spread
 (max/min) below that of Hoppe's stretch-optimal maps on the bunny.
 
@@ -54,13 +57,17 @@ The result does not depend on *--threads*: vertices are moved colour by colour o
 	With *--repair*, close holes of at most _N_ edges (default 64).
 
 *--growth* _F_
-	Optimise the stretch whenever the number of vertices has grown by the factor _F_ (default 1.5).
+	Optimise the stretch whenever the number of vertices has grown by the factor _F_ (default 1.2).
 
 *--level-sweeps* _N_
 	Stretch sweeps at each of those levels (default 5).
 
 *--final-sweeps* _N_
 	Stretch sweeps at full resolution (default 20).
+
+*--final-norm* _P_
+	The norm of the stretch minimised at full resolution: 2, the L2 stretch, or 4, its L4 norm
+	(default 4).
 
 *--density-sweeps* _N_
 	Sweeps of the density energy (Eq. 2, D0 = 1) after the stretch optimisation (default 0).

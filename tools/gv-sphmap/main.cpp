@@ -87,6 +87,8 @@ int main(int argc, char** argv) {
       ->capture_default_str()->check(CLI::Range(0, 100000));
   app.add_option("--final-sweeps", o.map.final_sweeps, "Stretch sweeps at full resolution")
       ->capture_default_str()->check(CLI::Range(0, 100000));
+  app.add_option("--final-norm", o.map.final_norm, "Of the stretch at full resolution: 2 (L2) or 4 (L4, the worst stretch weighs more)")
+      ->capture_default_str()->check(CLI::IsMember({2, 4}));
   app.add_option("--density-sweeps", o.map.density_sweeps, "Then sweeps of the density energy (Eq. 2, D0 = 1)")
       ->capture_default_str()->check(CLI::Range(0, 100000));
   app.add_option("--epsilon", o.map.epsilon, "Stop the sweeps once no vertex moves further than this")

@@ -174,7 +174,7 @@ std::vector<Vec3> spherical_map(const Mesh& mesh, const SphmapOptions& options) 
   refine.stop();
   Phase final_stretch("final_stretch");
   int sweeps = optimise_stretch(faces, points, area, refinement.sphere(),
-                                StretchOptions{options.final_sweeps, options.epsilon});
+                                StretchOptions{options.final_sweeps, options.epsilon, true, options.final_norm});
   final_stretch.stop();
   stats()["final_stretch_sweeps"] = sweeps;
   Phase density("density");

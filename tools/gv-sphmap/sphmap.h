@@ -3,8 +3,8 @@
 // mesh onto the unit sphere with a uniform vertex sampling density. Simplify to a tetrahedron, put the
 // tetrahedron on the sphere, undo the collapses one vertex split at a time with each new vertex inside
 // the spherical kernel of its 1-ring, and optimise the stretch (stretch.h) every time the mesh has grown
-// by `growth` and once more at full resolution; optionally end with sweeps of the density energy (Eq. 2,
-// D0 = 1).
+// by `growth` and once more at full resolution (there in the L2 or the L4 norm); optionally end with
+// sweeps of the density energy (Eq. 2, D0 = 1).
 #include "libshared/mesh.h"
 #include "libshared/mesh_topology.h"
 #include "tools/gv-sphmap/spherical_triangle.h"
@@ -15,9 +15,10 @@
 namespace gv::sphmap {
 
 struct SphmapOptions {
-  double growth = 1.5;     // optimise the stretch whenever the vertex count has grown by this factor
+  double growth = 1.2;     // optimise the stretch whenever the vertex count has grown by this factor
   int level_sweeps = 5;    // stretch sweeps at each of those levels
   int final_sweeps = 20;   // and at full resolution
+  int final_norm = 4;      // of the stretch at full resolution: 2 (L2) or 4 (L4), see stretch.h
   int density_sweeps = 0;  // then sweeps of the density energy (Eq. 2, D0 = 1)
   double epsilon = 1e-4;   // a sweep in which no vertex moves further than this ends the optimisation
 };

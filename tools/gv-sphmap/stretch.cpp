@@ -13,7 +13,6 @@ namespace gv::sphmap {
 namespace {
 
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
-constexpr double kEquilateral = 0.3;
 constexpr double kMinTargetArea = 1e-3;
 
 // The energy is evaluated some hundred million times on a large mesh: plain doubles that the compiler
@@ -34,29 +33,30 @@ inline P along(const P& s, const P& d, double t) {
 }
 
 // One face of a vertex's 1-ring as the energy sees it from that vertex v: the next and previous corners
-// in the face's turning order, half the surface area W the face stands for, and the squared lengths of
-// the target triangle's edges opposite v, next and previous (the target triangle has area W).
+// in the face's turning order, half the surface area W the face stands for, the squared lengths of the
+// target triangle's edges opposite v, next and previous (the target triangle has area W), and whether
+// the energy is the L4 norm (else the L2).
 struct RingFace {
   int next, previous;
   double half_area, e0, e1, e2;
+  bool l4;
 };
 
-// The target triangle is the surface triangle scaled to the area W that the face stands for, blended
-// with the equilateral triangle of that area. The scaling keeps room on the sphere for the surface the
-// coarse face's collapsed vertices carry (a coarse limb is a thin fan of a few slivers); the equilateral
-// part keeps a barrier against squeezing where the surface triangle is itself a sliver.
+// The target triangle is the surface triangle scaled to the area W that the face stands for: the scaling
+// keeps room on the sphere for the surface the coarse face's collapsed vertices carry (a coarse limb is a
+// thin fan of a few slivers). At full resolution W is the triangle's own area and the target the
+// triangle itself.
 std::array<double, 3> target_edges(const Triangle& t, const std::vector<Vec3>& points, double area) {
   const Vec3 &p0 = points[t[0]], &p1 = points[t[1]], &p2 = points[t[2]];
   std::array<double, 3> e = {(p2 - p1).sqrnorm(), (p0 - p2).sqrnorm(), (p1 - p0).sqrnorm()};
   double own = 0.5 * OpenMesh::cross(p1 - p0, p2 - p0).norm();
   double scale = area / std::max(own, kMinTargetArea * area);
-  double equilateral = 4 * area / std::sqrt(3.0);
-  for (auto& x : e) x = (1 - kEquilateral) * scale * x + kEquilateral * equilateral;
+  for (auto& x : e) x *= scale;
   return e;
 }
 
-// A(Δ) |J|² / 2 for the face (q0, q1, q2) with v at q0: |J|² = Σ_i (d_ij · d_ik) |p_j − p_k|² / (2 A_chord)²,
-// the cotangent formula. 2 A_chord is taken as det[q0, q1, q2], the same for small triangles but zero for
+// A(Δ) |J|² / 2 for the face (q0, q1, q2) with v at q0, or A(Δ) |J|⁴ / 4 for the L4 norm:
+// |J|² = Σ_i (d_ij · d_ik) |p_j − p_k|² / (2 A_chord)², the cotangent formula. 2 A_chord is taken as det[q0, q1, q2], the same for small triangles but zero for
 // three points on a great circle, whose chord triangle is large: so the energy is a barrier against every
 // way a spherical triangle dies. Infinite where the face is not positive() (spherical_triangle.h), tested
 // on the same determinant in squares.
@@ -66,7 +66,9 @@ inline double face_energy(const P& q0, const P& q1, const P& q2, const RingFace&
   double twice_chord = det * det;
   if (!(det > 0) || !(twice_chord > kMinSine * kMinSine * dot(d01, d01) * dot(d02, d02))) return kInfinity;
   double sum = dot(d01, d02) * f.e0 - dot(d01, d12) * f.e1 + dot(d02, d12) * f.e2;
-  return f.half_area * sum / twice_chord;
+  if (!f.l4) return f.half_area * sum / twice_chord;
+  double squared = sum / twice_chord;
+  return 0.5 * f.half_area * squared * squared;
 }
 
 // The gradient of face_energy with respect to q0 (in space; the caller projects it onto the sphere).
@@ -77,23 +79,29 @@ inline P face_gradient(const P& q0, const P& q1, const P& q2, const RingFace& f)
   double sum = dot(d01, d02) * f.e0 - dot(d01, d12) * f.e1 + dot(d02, d12) * f.e2;
   P dsum = (f.e1 - f.e2) * d12 - f.e0 * (d01 + d02);
   P dtwice = (2.0 * det) * cross(q1, q2);
-  return (f.half_area / (twice_chord * twice_chord)) * (twice_chord * dsum - sum * dtwice);
+  double outer = f.l4 ? sum / twice_chord : 1.0;
+  return (outer * f.half_area / (twice_chord * twice_chord)) * (twice_chord * dsum - sum * dtwice);
 }
 
 class VertexEnergy {
 public:
   // The 1-rings of the vertices the faces use, with what the energy needs of each face.
   VertexEnergy(const std::vector<Triangle>& faces, const VertexRings& rings, const std::vector<Vec3>& points,
-               const std::vector<double>& vertex_area, const std::vector<Vec3>& sphere)
+               const std::vector<double>& vertex_area, const std::vector<Vec3>& sphere,
+               const StretchOptions& options)
       : offset_(rings.offset), ring_(rings.incident.size()), sphere_(sphere) {
     parallel_for(sphere.size(), [&](std::size_t v) {
       for (int k = offset_[v]; k < offset_[v + 1]; ++k) {
         const Triangle& t = faces[rings.incident[k]];
         double area = 0;
-        for (int u : t) area += vertex_area[u] / (offset_[u + 1] - offset_[u]);
+        if (options.own_area)
+          area = 0.5 * OpenMesh::cross(points[t[1]] - points[t[0]], points[t[2]] - points[t[0]]).norm();
+        else
+          for (int u : t) area += vertex_area[u] / (offset_[u + 1] - offset_[u]);
         std::array<double, 3> e = target_edges(t, points, area);
         int c = t[0] == static_cast<int>(v) ? 0 : t[1] == static_cast<int>(v) ? 1 : 2;
-        ring_[k] = {t[(c + 1) % 3], t[(c + 2) % 3], 0.5 * area, e[c], e[(c + 1) % 3], e[(c + 2) % 3]};
+        ring_[k] = {t[(c + 1) % 3], t[(c + 2) % 3], 0.5 * area, e[c], e[(c + 1) % 3], e[(c + 2) % 3],
+                    options.norm == 4};
       }
     });
   }
@@ -130,14 +138,28 @@ public:
     return std::sqrt(r2);
   }
 
+  // How far v can go from s along the tangent d before a face of its ring turns over: the largest t with
+  // det[s + t d, a, b] > 0 for every ring edge (a, b).
+  double reach(int v, const P& s, const P& d) const {
+    double t = kInfinity;
+    for (int k = offset_[v]; k < offset_[v + 1]; ++k) {
+      P n = cross(load(sphere_[ring_[k].next]), load(sphere_[ring_[k].previous]));
+      double nd = dot(n, d);
+      if (nd < 0) t = std::min(t, dot(n, s) / -nd);
+    }
+    return t;
+  }
+
 private:
   const std::vector<int>& offset_;
   std::vector<RingFace> ring_;
   const std::vector<Vec3>& sphere_;
 };
 
-// One step of vertex v down the energy's gradient: a line search from half the ring's size, halving until
-// the energy drops, refined by the parabola through the last two tries. Returns how far the vertex moved
+// One step of vertex v down the energy's gradient: a line search from half the way to the kernel's
+// boundary (at least half the ring's size), halving until the energy drops, refined by the parabola through
+// the last two tries. Starting from the kernel rather than the nearest neighbour lets a vertex beside a
+// marching-cubes sliver's short edge travel as far as its ring allows. Returns how far the vertex moved
 // relative to its ring's size.
 double relax(int v, std::vector<Vec3>& sphere, const VertexEnergy& energy) {
   const P s = load(sphere[v]);
@@ -150,7 +172,9 @@ double relax(int v, std::vector<Vec3>& sphere, const VertexEnergy& energy) {
   if (!(g > 0) || !std::isfinite(g)) return 0;
   down = (-1.0 / g) * down;
 
-  double step = 0.5 * r, e_step = energy(v, along(s, down, step));
+  // A tangent step beyond 2 reaches past the hemisphere: no ring is that large.
+  double step = std::max(0.5 * r, 0.5 * std::min(energy.reach(v, s, down), 2.0));
+  double e_step = energy(v, along(s, down, step));
   for (int k = 0; k < 30 && !(e_step < e0); ++k) {
     step *= 0.5;
     e_step = energy(v, along(s, down, step));
@@ -184,7 +208,7 @@ int optimise_stretch(const std::vector<Triangle>& faces, const std::vector<Vec3>
                      const std::vector<double>& vertex_area, std::vector<Vec3>& sphere,
                      const StretchOptions& options) {
   VertexRings rings = vertex_rings(faces, sphere.size());
-  VertexEnergy energy(faces, rings, points, vertex_area, sphere);
+  VertexEnergy energy(faces, rings, points, vertex_area, sphere, options);
   int sweep = 0;
   while (sweep < options.sweeps) {
     ++sweep;

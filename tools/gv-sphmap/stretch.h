@@ -2,9 +2,9 @@
 // Stretch optimisation on the sphere (Praun & Hoppe 2003, after Sander et al. 2001): each vertex moves to
 // lower the L2 stretch of its 1-ring, Σ A(Δ) (Γ² + γ²) / 2 over the faces, where Γ, γ are the singular
 // values of the affine map from the spherical triangle's chord triangle to the surface triangle and A(Δ)
-// is the surface triangle's area. The energy grows without bound as a spherical triangle shrinks, so it
-// gives every part of the surface room on the sphere in proportion to its area; every move is also kept
-// inside the vertex's kernel, so no face flips.
+// is the surface triangle's area, or its L4 counterpart Σ A(Δ) ((Γ² + γ²) / 2)². The energy grows without
+// bound as a spherical triangle shrinks, so it gives every part of the surface room on the sphere in
+// proportion to its area; every move is also kept inside the vertex's kernel, so no face flips.
 #include "tools/gv-sphmap/progressive_mesh.h"
 #include "tools/gv-sphmap/spherical_triangle.h"
 
@@ -15,6 +15,12 @@ namespace gv::sphmap {
 struct StretchOptions {
   int sweeps = 5;         // at most this many passes over all vertices
   double epsilon = 1e-4;  // stop once no vertex moves further than this fraction of its ring's size
+  // Each face stands for its own surface triangle: the energy is then the map's stretch itself, for the
+  // full-resolution mesh. Otherwise it stands for the area its vertices carry (a coarse level).
+  bool own_area = false;
+  // 2: the L2 stretch. 4: the L4 norm, which weighs the most stretched faces more: those are where a
+  // geometry image's samples lie far apart and its surface cuts across the folds between limbs and body.
+  int norm = 2;
 };
 
 // Optimises the positions on the sphere of the vertices the faces use, against the surface positions
