@@ -23,9 +23,9 @@ struct View {
   bool pinhole;
   Eigen::Matrix<double, 3, 4> P;
   int width, height;
-  cv::Mat mask;            // 8-bit, >= 128 = person
+  cv::Mat mask;                 // 8-bit, >= 128 = person
   int left, top, right, bottom; // the person's pixels lie in [left, right) × [top, bottom)
-  std::vector<int> sum;    // (right − left + 1) × (bottom − top + 1): person pixels above and left of each
+  std::vector<int> sum;         // (right − left + 1) × (bottom − top + 1): person pixels above and left
 
   long count(int x0, int y0, int x1, int y1) const { // [x0, x1) × [y0, y1), inside the image
     const int stride = right - left + 1;
@@ -59,8 +59,8 @@ enum class Vote { Reject, Accept, None, Mixed, NoAccept };
 
 // The bounding rectangle of the projected corners (one pixel larger, for lens curvature) contains the
 // projection of the box for the small cells it is used on. The corners' camera coordinates are the
-// lowest corner's plus the box's edges turned into the camera's frame.
-// A pinhole view walks the corners in homogeneous pixel coordinates instead.
+// lowest corner's plus the box's edges turned into the camera's frame; a pinhole view's, in homogeneous
+// pixel coordinates, the same through P.
 Vote box_vote(const View& v, const Eigen::AlignedBox3d& box, bool outside_rejects) {
   const Eigen::Vector3d size = box.sizes();
   const Eigen::Matrix3d M = v.pinhole ? Eigen::Matrix3d(v.P.leftCols<3>()) : v.R;
@@ -77,7 +77,8 @@ Vote box_vote(const View& v, const Eigen::AlignedBox3d& box, bool outside_reject
       ++behind;
       continue;
     }
-    const Eigen::Vector2d p = v.pinhole ? Eigen::Vector2d(corner.x() / corner.z(), corner.y() / corner.z()) : v.pixel(corner);
+    const Eigen::Vector2d p =
+        v.pinhole ? Eigen::Vector2d(corner.x() / corner.z(), corner.y() / corner.z()) : v.pixel(corner);
     x0 = std::min(x0, p.x()), x1 = std::max(x1, p.x());
     y0 = std::min(y0, p.y()), y1 = std::max(y1, p.y());
   }
@@ -303,7 +304,9 @@ VoxelGrid carve(const Carver& carver, const Eigen::AlignedBox3d& box, double vox
 Eigen::AlignedBox3d kept_bounds(const Carver& carver, const Eigen::AlignedBox3d& region) {
   constexpr int n = 64, start = 4; // the walk begins at a 4³ division, one work item per cell
   const Eigen::Vector3d h = region.sizes() / n;
-  auto cell_min = [&](const Eigen::Vector3i& i) { return Eigen::Vector3d(region.min() + h.cwiseProduct(i.cast<double>())); };
+  auto cell_min = [&](const Eigen::Vector3i& i) {
+    return Eigen::Vector3d(region.min() + h.cwiseProduct(i.cast<double>()));
+  };
   std::vector<Eigen::AlignedBox3d> kept(start * start * start);
   parallel_for(kept.size(), [&](std::size_t item) {
     ViewOrder order(carver.views.size());

@@ -327,7 +327,8 @@ TriangleSoup marching_cubes(const VoxelGrid& grid, float iso) {
             const long q = p + corner[a];
             const Layer& owner = *near[row];
             const int j = cursor[row] + (owner.cube[cursor[row]] < q);
-            out[k] = static_cast<int>(layer_vertices[index + (a >> 2)]) + owner.first[j] + rank[owner.cases[j]][kEdges[s].axis];
+            out[k] = static_cast<int>(layer_vertices[index + (a >> 2)]) + owner.first[j] +
+                     rank[owner.cases[j]][kEdges[s].axis];
           }
         }
       }
