@@ -104,11 +104,13 @@ struct View {
   std::vector<unsigned char> dirty;     // per pixel: to be redrawn
   std::vector<std::size_t> redrawn;     // the dirty pixels, in order
   std::vector<unsigned char> dirty_tile; // per kTile×kTile block of pixels: holds a dirty pixel
+  std::vector<std::vector<std::int32_t>> bucket; // per block: the voxels whose footprints meet it
   int tiles_x = 0;
   std::vector<unsigned char> core;      // per pixel of the rectangle: inside the silhouette, not on its rim
 };
 
-// A redraw skips a voxel whose footprint meets no kTile×kTile block that holds a dirty pixel.
+// The item buffers are redrawn by blocks of kTile×kTile pixels: only the voxels whose footprints meet a
+// block that holds a dirty pixel are drawn again.
 constexpr int kTile = 8;
 
 // The pixels that the occupied voxels' cubes can cover: the projection of their bounding box's corners
@@ -151,6 +153,7 @@ void place(View& view, const VoxelGrid& hull, const Eigen::Vector3i& lo, const E
           person(x, y) && person(x - 1, y) && person(x + 1, y) && person(x, y - 1) && person(x, y + 1);
   view.tiles_x = (view.x1 - view.x0 + kTile) / kTile;
   view.dirty_tile.assign(pixels == 0 ? 0 : static_cast<std::size_t>(view.tiles_x) * ((view.y1 - view.y0 + kTile) / kTile), 1);
+  view.bucket.assign(view.dirty_tile.size(), {});
 }
 
 // The eight corners of the cube of half-edge `half` around X, in pixels; false when one is not in front
@@ -204,46 +207,65 @@ bool meets_dirty(const View& view, int x0, int y0, int x1, int y1) {
   return false;
 }
 
-// Draws the surface voxels into the camera's dirty pixels: each pixel whose centre lies in the convex
-// projection of a voxel's cube names the nearest such voxel (by the depth of its centre; the first in
-// index order among equals, as a full redraw would).
-void redraw(View& view, const VoxelGrid& grid, const std::vector<std::size_t>& surface) {
+// The pixel rectangle, clamped to the view's, that a voxel's cube can cover: false when it is empty or
+// a corner is behind the camera.
+bool footprint(const View& view, const Eigen::Matrix<double, 3, 4>& P, const Eigen::Vector3d& X, double half,
+               std::array<Eigen::Vector2d, 8>& corners, Eigen::Vector4i& box) {
+  if (!project_cube(*view.camera, P, X, half, corners)) return false;
+  double lo_x = corners[0].x(), hi_x = lo_x, lo_y = corners[0].y(), hi_y = lo_y;
+  for (int k = 1; k < 8; ++k) {
+    lo_x = std::min(lo_x, corners[k].x()), hi_x = std::max(hi_x, corners[k].x());
+    lo_y = std::min(lo_y, corners[k].y()), hi_y = std::max(hi_y, corners[k].y());
+  }
+  box << std::max(view.x0, static_cast<int>(std::ceil(lo_x))), std::max(view.y0, static_cast<int>(std::ceil(lo_y))),
+      std::min(view.x1, static_cast<int>(std::floor(hi_x))), std::min(view.y1, static_cast<int>(std::floor(hi_y)));
+  return box[0] <= box[2] && box[1] <= box[3];
+}
+
+// Files the voxels that just joined the surface under the tiles their footprints meet, so that a redraw
+// of a few dirty tiles looks at the voxels that can cover them and at no others.
+void file(View& view, const VoxelGrid& grid, const std::vector<std::size_t>& fresh) {
+  const Eigen::Matrix<double, 3, 4> P = view.camera->projection();
+  std::array<Eigen::Vector2d, 8> corners;
+  Eigen::Vector4i box;
+  for (const std::size_t v : fresh) {
+    if (!footprint(view, P, voxel_centre(grid, v), grid.voxel / 2, corners, box)) continue;
+    for (int ty = (box[1] - view.y0) / kTile; ty <= (box[3] - view.y0) / kTile; ++ty)
+      for (int tx = (box[0] - view.x0) / kTile; tx <= (box[2] - view.x0) / kTile; ++tx)
+        view.bucket[static_cast<std::size_t>(ty) * view.tiles_x + tx].push_back(static_cast<std::int32_t>(v));
+  }
+}
+
+// The surface voxels filed under a dirty tile, in index order.
+std::vector<std::size_t> near_dirty(const View& view, const VoxelGrid& grid) {
+  std::vector<std::size_t> out;
+  for (std::size_t t = 0; t < view.dirty_tile.size(); ++t)
+    if (view.dirty_tile[t])
+      for (const std::int32_t v : view.bucket[t])
+        if (occupied(grid.value[static_cast<std::size_t>(v)])) out.push_back(static_cast<std::size_t>(v));
+  std::sort(out.begin(), out.end());
+  out.erase(std::unique(out.begin(), out.end()), out.end());
+  return out;
+}
+
+// Draws the voxels (surface voxels in index order) into the camera's dirty pixels: each pixel whose
+// centre lies in the convex projection of a voxel's cube names the nearest such voxel (by the depth of
+// its centre; the first in index order among equals, as a full redraw would).
+void redraw(View& view, const VoxelGrid& grid, const std::vector<std::size_t>& voxels) {
   const Camera& camera = *view.camera;
   const int w = view.x1 - view.x0 + 1;
   const Eigen::Matrix<double, 3, 4> P = camera.projection();
-  const double half = grid.voxel / 2;
   std::array<Eigen::Vector2d, 8> corners;
   std::array<Eigen::Vector2d, 16> hull;
-  // Without distortion a cube's image lies within r pixels of its centre's, r = f·ρ·√(1 + |a|²) / (z − ρ)
-  // for the bounding sphere's radius ρ, the centre's depth z and normalised image position a, f bounding
-  // K's stretch: most voxels are passed over on that alone.
-  const double rho = half * std::sqrt(3.0), focal = camera.K.topLeftCorner<2, 2>().norm();
-  for (const std::size_t v : surface) {
+  Eigen::Vector4i box;
+  for (const std::size_t v : voxels) {
     const Eigen::Vector3d X = voxel_centre(grid, v);
-    if (!camera.has_distortion()) {
-      const Eigen::Vector3d h = P.leftCols<3>() * X + P.col(3), x = camera.to_camera(X);
-      if (x.z() > rho && h.z() > 0) {
-        const double r = focal * rho * std::sqrt(1 + (x.x() * x.x() + x.y() * x.y()) / (x.z() * x.z())) / (x.z() - rho) + 1;
-        const double px = h.x() / h.z(), py = h.y() / h.z();
-        const int x0 = std::max(view.x0, static_cast<int>(std::ceil(px - r))), x1 = std::min(view.x1, static_cast<int>(std::floor(px + r)));
-        const int y0 = std::max(view.y0, static_cast<int>(std::ceil(py - r))), y1 = std::min(view.y1, static_cast<int>(std::floor(py + r)));
-        if (x1 < x0 || y1 < y0 || !meets_dirty(view, x0, y0, x1, y1)) continue;
-      }
-    }
-    if (!project_cube(camera, P, X, half, corners)) continue;
-    double lo_x = corners[0].x(), hi_x = lo_x, lo_y = corners[0].y(), hi_y = lo_y;
-    for (int k = 1; k < 8; ++k) {
-      lo_x = std::min(lo_x, corners[k].x()), hi_x = std::max(hi_x, corners[k].x());
-      lo_y = std::min(lo_y, corners[k].y()), hi_y = std::max(hi_y, corners[k].y());
-    }
-    const int x0 = std::max(view.x0, static_cast<int>(std::ceil(lo_x))), x1 = std::min(view.x1, static_cast<int>(std::floor(hi_x)));
-    const int y0 = std::max(view.y0, static_cast<int>(std::ceil(lo_y))), y1 = std::min(view.y1, static_cast<int>(std::floor(hi_y)));
-    if (x1 < x0 || y1 < y0 || !meets_dirty(view, x0, y0, x1, y1)) continue;
+    if (!footprint(view, P, X, grid.voxel / 2, corners, box) || !meets_dirty(view, box[0], box[1], box[2], box[3])) continue;
     const int m = convex_hull(corners, hull);
     if (m < 3) continue;
     const float z = static_cast<float>(camera.to_camera(X).z());
-    for (int y = y0; y <= y1; ++y)
-      for (int x = x0; x <= x1; ++x) {
+    for (int y = box[1]; y <= box[3]; ++y)
+      for (int x = box[0]; x <= box[2]; ++x) {
         const std::size_t i = static_cast<std::size_t>(y - view.y0) * w + (x - view.x0);
         if (!view.dirty[i] || !(z < view.depth[i])) continue;
         const Eigen::Vector2d p(x, y);
@@ -440,7 +462,9 @@ PhotoHull photo_hull(const std::vector<Camera>& cameras, const std::vector<cv::M
     });
     parallel_for(views.size(), [&](std::size_t c) {
       per_camera[c].resize(normal.size());
-      if (out.iterations == 0 || mark_carved(views[c], out.grid)) redraw(views[c], out.grid, surface);
+      file(views[c], out.grid, fresh);
+      if (out.iterations == 0) redraw(views[c], out.grid, surface);
+      else if (mark_carved(views[c], out.grid)) redraw(views[c], out.grid, near_dirty(views[c], out.grid));
       gather(views[c], id, per_camera[c]);
     });
     judged.assign(surface.size(), {});
