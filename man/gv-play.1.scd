@@ -67,7 +67,8 @@ drag: pan; wheel: zoom. *f*: follow the character. *c*: the rig's cameras in tur
 	*floor* the player uses.
 
 *--bench* _N_
-	Render _N_ frames with vsync off and print, on stdout, the frames, seconds, frames per second, CPU
+	Render _N_ frames with vsync off, each shown in the (hidden) window and swapped as on screen, and
+	print, on stdout, the frames, seconds, frames per second, CPU
 	milliseconds per frame (every thread, the software renderer's too: steadier than the frame rate on
 	a loaded machine), load and upload times, the texture memory used and how many frames each level of
 	detail drew (*lod_frames* 257:_n_ 129:_n_ 65:_n_).

@@ -373,13 +373,15 @@ int play(const PlayOptions& o) {
         write_png(rgb, width, height, o.screenshot);
       }
     }
-    if (!headless) {
+    // A benchmark's frame is shown like one on screen, copied into the (hidden) window and swapped:
+    // the swap also ends the frame's work, which a software renderer otherwise lets pile up unbounded.
+    if (!headless || o.bench > 0) {
       int fw = 0, fh = 0;
       glfwGetFramebufferSize(window.handle, &fw, &fh);
       renderer.present(fw, fh);
       glfwSwapBuffers(window.handle);
-      glfwPollEvents();
     }
+    if (!headless) glfwPollEvents();
 
     auto now = std::chrono::steady_clock::now();
     ++counted;
