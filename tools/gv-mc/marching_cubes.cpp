@@ -141,6 +141,28 @@ const FlatCases& flat_cases() {
   return flat;
 }
 
+// A layer's crossed cubes, in scan order (see marching_cubes).
+struct Layer {
+  std::vector<long> cube;               // padded voxel of each crossed cube
+  std::vector<int> first;               // its first vertex's number within the layer
+  std::vector<std::uint8_t> cases;      // its case
+  std::vector<int> row_begin, row_end;  // per cube row y, its crossed cubes' range in the lists
+};
+
+// The inside bytes and the layers' lists, kept from one call to the next on the calling thread: a
+// frame's mesh takes a few milliseconds, of which allocating and growing these afresh took about a
+// twelfth, and a sequence of frames meshes grids of about the same size.
+struct Scratch {
+  std::unique_ptr<std::uint8_t[]> inside;
+  std::size_t inside_size = 0;
+  std::vector<Layer> layers;
+};
+
+Scratch& scratch_space() {
+  thread_local Scratch scratch;
+  return scratch;
+}
+
 } // namespace
 
 TriangleSoup marching_cubes(const VoxelGrid& grid, float iso) {
@@ -154,7 +176,10 @@ TriangleSoup marching_cubes(const VoxelGrid& grid, float iso) {
   const long sx = d.x() + 2, sy = d.y() + 2, sz = d.z() + 2, sxy = sx * sy;
   // Every byte is written once: the padding zero, the grid's voxels in chunks that the compiler turns
   // into vector compares.
-  std::unique_ptr<std::uint8_t[]> inside(new std::uint8_t[static_cast<std::size_t>(sxy * sz)]);
+  Scratch& scratch = scratch_space();
+  const auto voxels = static_cast<std::size_t>(sxy * sz);
+  if (scratch.inside_size < voxels) scratch.inside.reset(new std::uint8_t[voxels]), scratch.inside_size = voxels;
+  std::uint8_t* const inside = scratch.inside.get();
   // Per padded row (y, z), the first and one past the last voxel inside: most of a person's box is
   // empty, and the cubes of a row need looking at only where one of their four rows has voxels inside
   // (the trimming of Schroeder, Maynard & Geveci's flying edges).
@@ -202,17 +227,16 @@ TriangleSoup marching_cubes(const VoxelGrid& grid, float iso) {
   // the vertices of its neighbours' edges by walking the lists of the four rows it touches alongside its
   // own, as flying edges walks its edge rows, and nothing of the size of the grid is allocated but the
   // inside bits.
-  struct Layer {
-    std::vector<long> cube;               // padded voxel of each crossed cube
-    std::vector<int> first;               // its first vertex's number within the layer
-    std::vector<std::uint8_t> cases;      // its case
-    std::vector<int> row_begin, row_end;  // per cube row y, its crossed cubes' range in the lists
-  };
-  std::vector<Layer> layers(static_cast<std::size_t>(sz));
+  if (scratch.layers.size() < static_cast<std::size_t>(sz)) scratch.layers.resize(static_cast<std::size_t>(sz));
+  std::vector<Layer>& layers = scratch.layers;
+  layers[static_cast<std::size_t>(sz - 1)].cube.clear(); // the last padded layer holds no crossed cubes
   std::vector<long> layer_vertices(static_cast<std::size_t>(sz), 0), layer_triangles(layer_vertices.size(), 0);
   parallel_for(static_cast<std::size_t>(sz - 1), [&](std::size_t index) {
     const long z = static_cast<long>(index);
     Layer& layer = layers[index];
+    layer.cube.clear();
+    layer.first.clear();
+    layer.cases.clear();
     layer.row_begin.assign(static_cast<std::size_t>(sy), 0);
     layer.row_end.assign(static_cast<std::size_t>(sy), 0);
     std::vector<std::uint8_t> column(static_cast<std::size_t>(sx + 1)), cases(static_cast<std::size_t>(sx));
