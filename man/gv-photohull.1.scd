@@ -25,7 +25,7 @@ plane found from the occupancy around it; a grazing view's footprint shows surfa
 
 A voxel seen by at least *--min-views* cameras is carved when their colours disagree: when σ, the
 standard deviation across the cameras of each camera's mean colour (the RMS over R, G and B, in 8-bit
-levels), exceeds *--threshold* plus *--adaptive* times σ_w, the standard deviation of the pixels about
+levels), exceeds *--threshold* plus *--adaptive* times σ\_w, the standard deviation of the pixels about
 their own camera's mean (pooled over the cameras). Averaging each camera's pixels first keeps texture
 finer than a voxel from reading as disagreement. The adaptive term (the adaptive threshold of Slabaugh
 et al., "Methods for Volumetric Reconstruction of Visual Scenes", 2004) keeps the threshold low where a
