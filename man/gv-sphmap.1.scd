@@ -57,7 +57,7 @@ The result does not depend on *--threads*: vertices are moved colour by colour o
 	With *--repair*, close holes of at most _N_ edges (default 64).
 
 *--growth* _F_
-	Optimise the stretch whenever the number of vertices has grown by the factor _F_ (default 1.2).
+	Optimise the stretch whenever the number of vertices has grown by the factor _F_ (default 1.5).
 
 *--level-sweeps* _N_
 	Stretch sweeps at each of those levels (default 5).

@@ -15,7 +15,7 @@
 namespace gv::sphmap {
 
 struct SphmapOptions {
-  double growth = 1.2;     // optimise the stretch whenever the vertex count has grown by this factor
+  double growth = 1.5;     // optimise the stretch whenever the vertex count has grown by this factor
   int level_sweeps = 5;    // stretch sweeps at each of those levels
   int final_sweeps = 20;   // and at full resolution
   int final_norm = 4;      // of the stretch at full resolution: 2 (L2) or 4 (L4), see stretch.h
