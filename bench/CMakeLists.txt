@@ -7,4 +7,4 @@ target_link_libraries(photohull_bench PRIVATE gv_hull gv_photohull gv_mc gv_came
 add_executable(reconstruction_bench reconstruction_bench.cpp)
 target_link_libraries(reconstruction_bench PRIVATE gv_hull gv_mc gv_format_capture gv_format_mesh gv_format_voxel_volume)
 add_executable(remesh_bench remesh_bench.cpp)
-target_link_libraries(remesh_bench PRIVATE gv_remesh_colour gv_sphmap gv_synth gv_diff gv_format_capture gv_format_mesh)
+target_link_libraries(remesh_bench PRIVATE gv_remesh_colour gv_sphmap gv_synth gv_diff gv_format_capture gv_format_mesh opencv_imgcodecs)

@@ -1,8 +1,8 @@
 #include "formats/capture.h"
+#include "formats/png.h"
 
 #include "libshared/error.h"
 
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
 extern "C" {
@@ -25,70 +25,6 @@ extern "C" {
 namespace fs = std::filesystem;
 
 namespace gv {
-namespace {
-
-std::vector<unsigned char> read_bytes(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw Error(path.string(), std::string("cannot open: ") + std::strerror(errno));
-  std::vector<unsigned char> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  if (in.bad()) throw Error(path.string(), "cannot read");
-  if (bytes.empty()) throw Error(path.string(), "empty file");
-  return bytes;
-}
-
-bool is_png(const std::vector<unsigned char>& bytes) {
-  static const unsigned char signature[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
-  return bytes.size() >= 8 && std::memcmp(bytes.data(), signature, 8) == 0;
-}
-
-uint32_t crc32(const unsigned char* data, size_t size) {
-  static const auto table = [] {
-    std::array<uint32_t, 256> t{};
-    for (uint32_t n = 0; n < 256; ++n) {
-      uint32_t c = n;
-      for (int k = 0; k < 8; ++k) c = c & 1 ? 0xedb88320u ^ (c >> 1) : c >> 1;
-      t[n] = c;
-    }
-    return t;
-  }();
-  uint32_t c = 0xffffffffu;
-  for (size_t i = 0; i < size; ++i) c = table[(c ^ data[i]) & 0xff] ^ (c >> 8);
-  return c ^ 0xffffffffu;
-}
-
-// Every chunk whole and with its CRC, up to IEND. libpng prints its complaints about a damaged file on
-// stderr before OpenCV sees them, so damage is found here first.
-bool png_intact(const std::vector<unsigned char>& bytes) {
-  size_t at = 8;
-  while (at + 12 <= bytes.size()) {
-    const unsigned char* p = bytes.data() + at;
-    const size_t length = (size_t(p[0]) << 24) | (size_t(p[1]) << 16) | (size_t(p[2]) << 8) | p[3];
-    if (length > bytes.size() - at - 12) return false;
-    const uint32_t stored = (uint32_t(p[8 + length]) << 24) | (uint32_t(p[9 + length]) << 16) |
-                            (uint32_t(p[10 + length]) << 8) | p[11 + length];
-    if (crc32(p + 4, length + 4) != stored) return false;
-    if (std::memcmp(p + 4, "IEND", 4) == 0) return true;
-    at += length + 12;
-  }
-  return false;
-}
-
-} // namespace
-
-cv::Mat read_png(const fs::path& path, int flags) {
-  const std::vector<unsigned char> bytes = read_bytes(path);
-  if (!is_png(bytes)) throw Error(path.string(), "not a PNG file");
-  if (!png_intact(bytes)) throw Error(path.string(), "corrupt or truncated PNG");
-  cv::Mat image;
-  try {
-    image = cv::imdecode(bytes, flags);
-  } catch (const cv::Exception&) {
-    image.release();
-  }
-  if (image.empty()) throw Error(path.string(), "corrupt or truncated PNG");
-  return image;
-}
-
 namespace {
 
 void check_size(const cv::Mat& image, const Camera& camera, const fs::path& path) {
@@ -325,7 +261,7 @@ cv::Mat Capture::image(const std::string& motion, int camera, int frame) const {
   std::error_code ec;
   if (!fs::exists(path, ec)) throw Error(path.string(), "no such frame");
   cv::Mat image = path.extension() == ".png"
-                      ? read_png(path, cv::IMREAD_COLOR)
+                      ? read_png(path, PngChannels::bgr)
                       : videos_->with(path, [&](VideoReader& r) { return r.read(frame); });
   check_size(image, rig_.cameras[camera], path);
   return image;
@@ -336,7 +272,7 @@ cv::Mat Capture::mask(const std::string& motion, int camera, int frame) const {
   const fs::path path = mask_path(motion, camera, frame);
   std::error_code ec;
   if (!fs::exists(path, ec)) throw Error(path.string(), "no such mask");
-  cv::Mat mask = read_png(path, cv::IMREAD_GRAYSCALE);
+  cv::Mat mask = read_png(path, PngChannels::grey);
   check_size(mask, rig_.cameras[camera], path);
   cv::threshold(mask, mask, 127, 255, cv::THRESH_BINARY);
   return mask;

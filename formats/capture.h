@@ -51,8 +51,4 @@ private:
 
 };
 
-// An 8-bit PNG read with cv::imdecode flags (cv::IMREAD_COLOR, cv::IMREAD_GRAYSCALE); gv::Error(path, ...)
-// when it is missing, empty, not a PNG, truncated or corrupt, with nothing printed on stderr.
-cv::Mat read_png(const std::filesystem::path& path, int flags);
-
 } // namespace gv

@@ -1,4 +1,5 @@
 #include "formats/rig.h"
+#include "formats/png.h"
 
 #include "libshared/atomic_output.h"
 #include "libshared/cli.h"
@@ -8,7 +9,6 @@
 #include <opencv2/core.hpp>
 #include <opencv2/core/eigen.hpp>
 #include <opencv2/core/utils/logger.hpp>
-#include <opencv2/imgcodecs.hpp>
 
 #include <cerrno>
 #include <algorithm>
@@ -416,8 +416,12 @@ Rig read_tsinghua_calib(const std::string& path) {
       if (std::regex_match(e.path().filename().string(), own)) names.push_back(e.path().string());
     std::sort(names.begin(), names.end());
     if (names.empty()) break;
-    cv::Mat m = cv::imread(names[0], cv::IMREAD_GRAYSCALE);
-    if (m.empty()) break;
+    cv::Mat m;
+    try {
+      m = read_png(names[0], PngChannels::grey);
+    } catch (const Error&) {
+      break;
+    }
     silhouettes.push_back(m);
   }
   std::ostringstream note;

@@ -1,6 +1,7 @@
 #include "tools/gv-import/import.h"
 
 #include "formats/capture.h"
+#include "formats/png.h"
 #include "formats/rig.h"
 #include "libshared/cli.h"
 #include "libshared/error.h"
@@ -93,7 +94,7 @@ void link(const fs::path& target, const fs::path& link_path) {
 
 // The Tsinghua silhouettes are RGB with R = G = B; the tree's masks are 8-bit grey.
 void write_grey_mask(const fs::path& from, const fs::path& to, const Camera& camera) {
-  const cv::Mat image = read_png(from, cv::IMREAD_GRAYSCALE);
+  const cv::Mat image = read_png(from, PngChannels::grey);
   if (image.cols != camera.width || image.rows != camera.height)
     throw Error(from.string(), "silhouette is " + std::to_string(image.cols) + "×" + std::to_string(image.rows) +
                                    ", camera " + camera.name + " is " + std::to_string(camera.width) + "×" +

@@ -1,0 +1,133 @@
+#include "formats/png.h"
+
+#include "libshared/error.h"
+
+#include <png.h>
+
+#include <array>
+#include <cerrno>
+#include <csetjmp>
+#include <cstdint>
+#include <cstring>
+#include <fstream>
+#include <vector>
+
+namespace fs = std::filesystem;
+
+namespace gv {
+namespace {
+
+std::vector<unsigned char> read_bytes(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw Error(path.string(), std::string("cannot open: ") + std::strerror(errno));
+  std::vector<unsigned char> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  if (in.bad()) throw Error(path.string(), "cannot read");
+  if (bytes.empty()) throw Error(path.string(), "empty file");
+  return bytes;
+}
+
+bool is_png(const std::vector<unsigned char>& bytes) {
+  static const unsigned char signature[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
+  return bytes.size() >= 8 && std::memcmp(bytes.data(), signature, 8) == 0;
+}
+
+uint32_t crc32(const unsigned char* data, size_t size) {
+  static const auto table = [] {
+    std::array<uint32_t, 256> t{};
+    for (uint32_t n = 0; n < 256; ++n) {
+      uint32_t c = n;
+      for (int k = 0; k < 8; ++k) c = c & 1 ? 0xedb88320u ^ (c >> 1) : c >> 1;
+      t[n] = c;
+    }
+    return t;
+  }();
+  uint32_t c = 0xffffffffu;
+  for (size_t i = 0; i < size; ++i) c = table[(c ^ data[i]) & 0xff] ^ (c >> 8);
+  return c ^ 0xffffffffu;
+}
+
+// Every chunk whole and with its CRC, up to IEND, so that damage is named before libpng decodes.
+bool png_intact(const std::vector<unsigned char>& bytes) {
+  size_t at = 8;
+  while (at + 12 <= bytes.size()) {
+    const unsigned char* p = bytes.data() + at;
+    const size_t length = (size_t(p[0]) << 24) | (size_t(p[1]) << 16) | (size_t(p[2]) << 8) | p[3];
+    if (length > bytes.size() - at - 12) return false;
+    const uint32_t stored = (uint32_t(p[8 + length]) << 24) | (uint32_t(p[9 + length]) << 16) |
+                            (uint32_t(p[10 + length]) << 8) | p[11 + length];
+    if (crc32(p + 4, length + 4) != stored) return false;
+    if (std::memcmp(p + 4, "IEND", 4) == 0) return true;
+    at += length + 12;
+  }
+  return false;
+}
+
+struct Source {
+  const std::vector<unsigned char>& bytes;
+  size_t at = 0;
+};
+
+void read_from(png_structp png, png_bytep out, png_size_t size) {
+  auto* source = static_cast<Source*>(png_get_io_ptr(png));
+  if (size > source->bytes.size() - source->at) png_error(png, "truncated");
+  std::memcpy(out, source->bytes.data() + source->at, size);
+  source->at += size;
+}
+
+// libpng reports errors by longjmp; nothing is printed.
+void fail(png_structp png, png_const_charp) { png_longjmp(png, 1); }
+void quiet(png_structp, png_const_charp) {}
+
+// Decodes into `image` (allocated here, before the setjmp, so that a longjmp skips no destructor).
+bool decode(const std::vector<unsigned char>& bytes, PngChannels channels, cv::Mat& image,
+            std::vector<png_bytep>& rows) {
+  png_structp png = png_create_read_struct(PNG_LIBPNG_VER_STRING, nullptr, fail, quiet);
+  if (!png) return false;
+  png_infop info = png_create_info_struct(png);
+  if (!info) {
+    png_destroy_read_struct(&png, nullptr, nullptr);
+    return false;
+  }
+  Source source{bytes};
+  if (setjmp(png_jmpbuf(png))) {
+    png_destroy_read_struct(&png, &info, nullptr);
+    return false;
+  }
+  png_set_read_fn(png, &source, read_from);
+  png_read_info(png, info);
+  const png_uint_32 width = png_get_image_width(png, info), height = png_get_image_height(png, info);
+  const int depth = png_get_bit_depth(png, info), type = png_get_color_type(png, info);
+  const bool colour = channels == PngChannels::bgr;
+  // The transformations, in the order cv::imread sets them up.
+  if (depth == 16) png_set_strip_16(png);
+  png_set_strip_alpha(png);
+  if (type == PNG_COLOR_TYPE_PALETTE) png_set_palette_to_rgb(png);
+  if ((type & PNG_COLOR_MASK_COLOR) == 0 && depth < 8) png_set_expand_gray_1_2_4_to_8(png);
+  if ((type & PNG_COLOR_MASK_COLOR) && colour) png_set_bgr(png);
+  else if (colour) png_set_gray_to_rgb(png);
+  else if (type & PNG_COLOR_MASK_COLOR) png_set_rgb_to_gray(png, 1, 0.299, 0.587);
+  png_set_interlace_handling(png);
+  png_read_update_info(png, info);
+  if (png_get_rowbytes(png, info) != width * (colour ? 3u : 1u)) png_error(png, "unexpected layout");
+  image.create(int(height), int(width), colour ? CV_8UC3 : CV_8UC1);
+  rows.resize(height);
+  for (png_uint_32 y = 0; y < height; ++y) rows[y] = image.ptr<png_byte>(int(y));
+  png_read_image(png, rows.data());
+  png_read_end(png, nullptr);
+  png_destroy_read_struct(&png, &info, nullptr);
+  return true;
+}
+
+} // namespace
+
+cv::Mat read_png(const fs::path& path, PngChannels channels) {
+  const std::vector<unsigned char> bytes = read_bytes(path);
+  if (!is_png(bytes)) throw Error(path.string(), "not a PNG file");
+  if (!png_intact(bytes)) throw Error(path.string(), "corrupt or truncated PNG");
+  cv::Mat image;
+  std::vector<png_bytep> rows;
+  if (!decode(bytes, channels, image, rows) || image.empty()) throw Error(path.string(), "corrupt or truncated PNG");
+  return image;
+}
+
+} // namespace gv

@@ -1,0 +1,19 @@
+#pragma once
+// PNG images read with libpng itself: OpenCV's image codecs would bring GDAL and a hundred more shared
+// libraries into every tool that reads a capture, a third of a second of start-up per process, per frame.
+
+#include <opencv2/core.hpp>
+
+#include <filesystem>
+
+namespace gv {
+
+enum class PngChannels { grey, bgr };
+
+// An 8-bit image (CV_8UC1 or CV_8UC3 in OpenCV's BGR order) from a PNG of any colour type or depth,
+// converted the way cv::imread converts it (16 bits cut to 8, alpha dropped, palettes expanded, colour to
+// grey with 0.299 R + 0.587 G + 0.114 B). gv::Error(path, ...) when it is missing, empty, not a PNG,
+// truncated or corrupt, with nothing printed on stderr.
+cv::Mat read_png(const std::filesystem::path& path, PngChannels channels);
+
+} // namespace gv

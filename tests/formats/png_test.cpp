@@ -1,0 +1,66 @@
+#include "formats/png.h"
+
+#include "libshared/error.h"
+
+#include <gtest/gtest.h>
+#include <opencv2/imgcodecs.hpp>
+
+#include <filesystem>
+#include <fstream>
+#include <unistd.h>
+
+namespace fs = std::filesystem;
+
+namespace {
+
+fs::path temp(const std::string& name) {
+  return fs::temp_directory_path() / ("gv-png-test-" + std::to_string(::getpid()) + "-" + name);
+}
+
+// A 7×5 image of the given OpenCV type with every pixel different.
+cv::Mat pattern(int type) {
+  cv::Mat m(5, 7, type);
+  cv::randu(m, cv::Scalar::all(0), cv::Scalar::all(CV_MAT_DEPTH(type) == CV_16U ? 65535 : 255));
+  return m;
+}
+
+bool same(const cv::Mat& a, const cv::Mat& b) {
+  return a.size() == b.size() && a.type() == b.type() && cv::norm(a, b, cv::NORM_INF) == 0;
+}
+
+// Our reader and cv::imread agree on every colour type and depth a capture may hold, both ways.
+TEST(Png, ReadsLikeImread) {
+  for (int type : {CV_8UC1, CV_8UC3, CV_8UC4, CV_16UC1, CV_16UC3}) {
+    const fs::path path = temp("t" + std::to_string(type) + ".png");
+    ASSERT_TRUE(cv::imwrite(path.string(), pattern(type)));
+    EXPECT_TRUE(same(gv::read_png(path, gv::PngChannels::bgr), cv::imread(path.string(), cv::IMREAD_COLOR)))
+        << "type " << type;
+    EXPECT_TRUE(same(gv::read_png(path, gv::PngChannels::grey), cv::imread(path.string(), cv::IMREAD_GRAYSCALE)))
+        << "type " << type;
+    fs::remove(path);
+  }
+}
+
+void expect_error(const fs::path& path, const std::string& reason) {
+  try {
+    gv::read_png(path, gv::PngChannels::grey);
+    ADD_FAILURE() << path << " was read";
+  } catch (const gv::Error& e) {
+    EXPECT_NE(std::string(e.what()).find(reason), std::string::npos) << e.what();
+  }
+}
+
+TEST(Png, RefusesBadFiles) {
+  expect_error(temp("missing.png"), "cannot open");
+  const fs::path path = temp("bad.png");
+  std::ofstream(path).close();
+  expect_error(path, "empty file");
+  std::ofstream(path) << "not a picture";
+  expect_error(path, "not a PNG file");
+  ASSERT_TRUE(cv::imwrite(path.string(), pattern(CV_8UC3)));
+  fs::resize_file(path, fs::file_size(path) - 20);
+  expect_error(path, "corrupt or truncated PNG");
+  fs::remove(path);
+}
+
+} // namespace
