@@ -133,7 +133,7 @@ TEST(Key, DarkHairAgainstADarkWall) {
   cv::Mat image(240, 160, CV_8UC3, cv::Scalar(10, 11, 10));
   cv::rectangle(image, cv::Rect(0, 150, 160, 90), cv::Scalar(40, 130, 45), cv::FILLED);
   cv::Mat noise(image.size(), CV_8UC3);
-  cv::randn(noise, cv::Scalar::all(0), cv::Scalar::all(2));
+  cv::RNG(1).fill(noise, cv::RNG::NORMAL, 0, 2); // its own generator: GrabCut reseeds OpenCV's shared one
   cv::add(image, noise, image);
   cv::rectangle(image, cv::Rect(65, 70, 30, 150), cv::Scalar(40, 40, 200), cv::FILLED); // red clothes
   cv::circle(image, cv::Point(80, 55), 14, cv::Scalar(110, 150, 200), cv::FILLED);      // the face

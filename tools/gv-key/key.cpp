@@ -14,6 +14,14 @@ namespace gv::key {
 
 namespace {
 
+double median_of(std::vector<double> v) {
+  std::nth_element(v.begin(), v.begin() + long(v.size() / 2), v.end());
+  return v[v.size() / 2];
+}
+
+// A round structuring element of radius r pixels.
+cv::Mat disk(int r) { return cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(2 * r + 1, 2 * r + 1)); }
+
 // Chromaticity (r, g) = (R, G) / (R + G + B) and brightness (R + G + B) / 765 of a BGR pixel.
 Eigen::Vector2d chroma(const cv::Vec3b& p) {
   double s = double(p[0]) + p[1] + p[2] + 3;
@@ -65,11 +73,9 @@ Backdrop estimate(const cv::Mat& image, const KeyOptions& o, const std::string& 
       for (int axis = 0; axis < 2; ++axis) {
         std::vector<double> v;
         for (const auto& c : bright) v.push_back(c[axis]);
-        std::nth_element(v.begin(), v.begin() + long(v.size() / 2), v.end());
-        median[axis] = v[v.size() / 2];
+        median[axis] = median_of(v);
         for (auto& x : v) x = std::abs(x - median[axis]);
-        std::nth_element(v.begin(), v.begin() + long(v.size() / 2), v.end());
-        spread[axis] = 1.4826 * v[v.size() / 2] + 1e-3;
+        spread[axis] = 1.4826 * median_of(v) + 1e-3;
       }
       for (std::size_t i = 0; i < bright.size(); ++i)
         inlier[i] = ((bright[i] - median).array() / spread.array()).square().sum() < 9;
@@ -94,8 +100,7 @@ Backdrop estimate(const cv::Mat& image, const KeyOptions& o, const std::string& 
     std::vector<double> kept;
     for (std::size_t i = 0; i < bright.size(); ++i)
       if (inlier[i]) kept.push_back(level[i]);
-    std::nth_element(kept.begin(), kept.begin() + long(kept.size() / 2), kept.end());
-    b.brightness = kept[kept.size() / 2];
+    b.brightness = median_of(kept);
     double r = b.mean.x(), g = b.mean.y(), bl = 1 - r - g;
     bool blue = bl > 0.4 && bl > r + 0.1 && bl > g + 0.05, green = g > 0.4 && g > r + 0.05 && g > bl + 0.05;
     b.screen = o.screen == "blue" ? blue : o.screen == "green" ? green : blue || green;
@@ -232,7 +237,7 @@ cv::Mat grabcut(const cv::Mat& image, const cv::Mat& person, const cv::Mat& labe
   // person grow from the person opened by the core's radius.
   int r = int(std::lround(o.core));
   cv::Mat body;
-  cv::morphologyEx(person, body, cv::MORPH_OPEN, cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(2 * r + 1, 2 * r + 1)));
+  cv::morphologyEx(person, body, cv::MORPH_OPEN, disk(r));
   if (cv::countNonZero(body) == 0) body = person;
   cv::Rect box = cv::boundingRect(body);
   int band = std::max(2, int(std::lround(o.band * box.height)));
@@ -340,10 +345,10 @@ cv::Mat key(const cv::Mat& image, const KeyOptions& o, const cv::Mat& plate, con
   }
   if (o.open > 0)
     cv::morphologyEx(mask, mask, cv::MORPH_OPEN,
-                     cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(2 * o.open + 1, 2 * o.open + 1)));
+                     disk(o.open));
   if (o.close > 0)
     cv::morphologyEx(mask, mask, cv::MORPH_CLOSE,
-                     cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(2 * o.close + 1, 2 * o.close + 1)));
+                     disk(o.close));
   mask = largest_component(mask, file);
   fill_small_holes(mask, o.holes);
   // GrabCut's sure person is the key opened by the core's radius, so a person whose limbs are no wider
@@ -359,7 +364,7 @@ cv::Mat key(const cv::Mat& image, const KeyOptions& o, const cv::Mat& plate, con
     mask = largest_component(mask, file);
   }
   if (o.grow > 0)
-    cv::dilate(mask, mask, cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(2 * o.grow + 1, 2 * o.grow + 1)));
+    cv::dilate(mask, mask, disk(o.grow));
   return mask;
 }
 
