@@ -218,10 +218,8 @@ Carver make_carver(const Rig& rig, const std::vector<cv::Mat>& masks, int min_vi
                           "x" + std::to_string(c.height));
     if (masks[i].type() != CV_8UC1) throw Error("", "camera " + c.name + ": mask is not 8-bit grey");
     const bool distorted = c.has_distortion();
-    Eigen::Matrix<double, 3, 4> Rt;
-    Rt << c.R, c.t;
     const bool pinhole = !distorted && c.K.row(2) == Eigen::RowVector3d(0, 0, 1);
-    carver.views.push_back(View{c.R, c.K, c.t, c.dist, distorted, pinhole, c.K * Rt, c.width, c.height,
+    carver.views.push_back(View{c.R, c.K, c.t, c.dist, distorted, pinhole, c.projection(), c.width, c.height,
                                 masks[i], 0, 0, 0, 0, {}});
   }
   parallel_for(carver.views.size(), [&](std::size_t i) { summed_area(carver.views[i]); });

@@ -18,13 +18,10 @@ int run(const Options& o) {
   gv::Capture capture(o.capture);
   const gv::Rig& rig = capture.rig();
   gv::VoxelGrid hull;
-  {
-    gv::Timer timer("read");
-    hull = gv::grid_from_volume(gv::read_volume(o.hull));
-  }
   std::vector<cv::Mat> images, masks;
   {
     gv::Timer timer("read");
+    hull = gv::grid_from_volume(gv::read_volume(o.hull));
     for (int c = 0; c < static_cast<int>(rig.cameras.size()); ++c) {
       images.push_back(capture.image(o.motion, c, o.frame));
       masks.push_back(capture.mask(o.motion, c, o.frame));
@@ -41,12 +38,13 @@ int run(const Options& o) {
     }
   }
   gv::stats()["iterations"] = photo.iterations;
-  gv::stats()["hull_voxels"] = hull.occupied();
+  const long hull_voxels = hull.occupied();
+  gv::stats()["hull_voxels"] = hull_voxels;
   gv::stats()["carved"] = photo.carved;
   gv::stats()["occupied"] = photo.grid.occupied();
   gv::stats()["surface"] = photo.surface;
   gv::stats()["unseen"] = photo.unseen;
-  gv::note("photo hull: " + std::to_string(photo.carved) + " of " + std::to_string(hull.occupied()) +
+  gv::note("photo hull: " + std::to_string(photo.carved) + " of " + std::to_string(hull_voxels) +
            " voxels carved in " + std::to_string(photo.iterations) + " passes");
   if (!photo.converged)
     gv::warn("stopped after " + std::to_string(photo.iterations) + " passes with voxels still inconsistent");
