@@ -13,11 +13,7 @@ extern "C" {
 }
 
 #include <algorithm>
-#include <array>
 #include <cstdint>
-#include <cerrno>
-#include <cstring>
-#include <fstream>
 #include <map>
 #include <memory>
 #include <mutex>
