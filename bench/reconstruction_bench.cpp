@@ -163,7 +163,8 @@ template <class F> void best_of(const std::string& name, F&& f) {
   for (int run = 0; run < 3; ++run) {
     Clock clock;
     f();
-    if (clock.wall_seconds() < wall) wall = clock.wall_seconds(), cpu = clock.cpu_used();
+    const double w = clock.wall_seconds(), c = clock.cpu_used();
+    if (w < wall) wall = w, cpu = c;
   }
   row(name + "_wall", wall, "s");
   row(name + "_cpu", cpu, "s");

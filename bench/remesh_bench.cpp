@@ -117,10 +117,10 @@ public:
     const auto start = std::chrono::steady_clock::now();
     auto finish = [&] {
       const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-      auto [it, fresh] = best_.try_emplace(name, wall, cpu_and_system_seconds() - cpu);
+      const double used = cpu_and_system_seconds() - cpu;
+      auto [it, fresh] = best_.try_emplace(name, wall, used);
       if (fresh) order_.push_back(name);
-      it->second.first = std::min(it->second.first, wall);
-      it->second.second = std::min(it->second.second, cpu_and_system_seconds() - cpu);
+      it->second = {std::min(it->second.first, wall), std::min(it->second.second, used)};
     };
     if constexpr (std::is_void_v<decltype(f())>) {
       f();
