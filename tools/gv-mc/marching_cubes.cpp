@@ -115,10 +115,12 @@ const CaseTable& case_table() {
 }
 
 // The case table flattened for the inner loops: per case the vertices its cube owns (on the edges
-// that leave its lowest corner towards +x, +y, +z, then its loop centres) and its triangles.
+// that leave its lowest corner towards +x, +y, +z, then its loop centres), the number within them of
+// the vertex on each of those edges, and its triangles.
 struct FlatCases {
   std::array<std::uint8_t, 256> owned{}, centres{}, triangles{};
-  std::array<std::uint16_t, 257> first{}; // triangles of case c: slot[3·first[c] …]
+  std::array<std::array<std::uint8_t, 3>, 256> rank{}; // by axis, when that edge is crossed
+  std::array<std::uint16_t, 257> first{};              // triangles of case c: slot[3·first[c] …]
   std::vector<std::int8_t> slot;
 };
 
@@ -127,10 +129,13 @@ const FlatCases& flat_cases() {
     const CaseTable& table = case_table();
     FlatCases f;
     for (int c = 0; c < 256; ++c) {
-      const int b0 = c & 1;
+      int owned = 0;
+      for (int axis = 0; axis < 3; ++axis) {
+        f.rank[c][axis] = static_cast<std::uint8_t>(owned);
+        owned += (c & 1) != ((c >> (1 << axis)) & 1);
+      }
       f.centres[c] = static_cast<std::uint8_t>(table[c].centred_loops.size());
-      f.owned[c] = static_cast<std::uint8_t>((b0 != ((c >> 1) & 1)) + (b0 != ((c >> 2) & 1)) +
-                                             (b0 != ((c >> 4) & 1)) + f.centres[c]);
+      f.owned[c] = static_cast<std::uint8_t>(owned + f.centres[c]);
       f.triangles[c] = static_cast<std::uint8_t>(table[c].triangles.size());
       f.first[c + 1] = static_cast<std::uint16_t>(f.first[c] + f.triangles[c]);
       for (const auto& t : table[c].triangles)
@@ -141,20 +146,39 @@ const FlatCases& flat_cases() {
   return flat;
 }
 
-// A layer's crossed cubes, in scan order (see marching_cubes).
-struct Layer {
-  std::vector<long> cube;               // padded voxel of each crossed cube
-  std::vector<int> first;               // its first vertex's number within the layer
-  std::vector<std::uint8_t> cases;      // its case
-  std::vector<int> row_begin, row_end;  // per cube row y, its crossed cubes' range in the lists
+// The cube that owns the vertex on edge e: the one whose lowest corner is the edge's first corner a, in
+// the cube row of a's y and z bits (row = y bit + 2·z bit), dx further along x.
+struct EdgeOwner {
+  int row, dx, axis;
+};
+constexpr std::array<EdgeOwner, 12> edge_owners() {
+  std::array<EdgeOwner, 12> owners{};
+  for (int e = 0; e < 12; ++e) owners[e] = {kEdges[e].a >> 1, kEdges[e].a & 1, kEdges[e].axis};
+  return owners;
+}
+constexpr std::array<EdgeOwner, 12> kOwners = edge_owners();
+
+// A cube row's cubes that may be crossed, padded x in [begin, end): those between the first and the last
+// voxel inside of the four voxel rows they span. Cube x's case and the number of its first vertex within
+// its layer are at offset + x in the layer's lists.
+struct CubeRow {
+  int begin = 0, end = 0;
+  long offset = 0;
 };
 
-// The inside bytes and the layers' lists, kept from one call to the next on the calling thread: a
+// A layer of cubes: per cube row its range, and per cube in range its case and first vertex.
+struct Layer {
+  std::vector<CubeRow> rows;
+  std::vector<std::uint8_t> cases;
+  std::vector<int> first;
+};
+
+// The rows' ranges and the layers' lists, kept from one call to the next on the calling thread: a
 // frame's mesh takes a few milliseconds, of which allocating and growing these afresh took about a
 // twelfth, and a sequence of frames meshes grids of about the same size.
 struct Scratch {
-  std::unique_ptr<std::uint8_t[]> inside;
-  std::size_t inside_size = 0;
+  std::vector<int> row_begin, row_end; // per padded voxel row, as CubeRow's range
+  std::vector<float> outside;          // the values of a padding row
   std::vector<Layer> layers;
 };
 
@@ -163,107 +187,121 @@ Scratch& scratch_space() {
   return scratch;
 }
 
+constexpr int kChunk = 16;
+
+// Whether any of the kChunk values from v is above iso, compared at once by the compiler.
+bool any_above(const float* v, float iso) {
+  unsigned any = 0;
+  for (int k = 0; k < kChunk; ++k) any |= v[k] > iso ? 1u : 0u;
+  return any != 0;
+}
+
+// The padded x of the first of the n values of a row above iso and one past the last (0, 0 when none).
+// Most of a person's box is empty: a row is read from both ends and its inside left unread.
+std::pair<int, int> inside_range(const float* row, int n, float iso) {
+  int begin = 0;
+  while (begin + kChunk <= n && !any_above(row + begin, iso)) begin += kChunk;
+  while (begin < n && !(row[begin] > iso)) ++begin;
+  if (begin == n) return {0, 0};
+  int end = n;
+  while (end - kChunk >= begin && !any_above(row + end - kChunk, iso)) end -= kChunk;
+  while (!(row[end - 1] > iso)) --end;
+  return {begin + 1, end + 1};
+}
+
 } // namespace
 
 TriangleSoup marching_cubes(const VoxelGrid& grid, float iso) {
   const CaseTable& table = case_table();
   const FlatCases& flat = flat_cases();
   // The grid with one empty voxel more on every side, which closes the surface at the grid's edge:
-  // padded voxel p = (z·sy + y)·sx + x is grid voxel (x − 1, y − 1, z − 1), and the cube whose lowest
-  // corner is p spans p … p + sxy + sx + 1. Only whether a voxel is inside is copied; values are read
-  // where an edge is crossed.
+  // padded voxel (x, y, z) is grid voxel (x − 1, y − 1, z − 1), and the cube whose lowest corner it is
+  // spans it and (x + 1, y + 1, z + 1). The padding is never stored: a padding row reads as `outside`,
+  // a padding voxel at either end of a row is left out of its comparisons.
   const Eigen::Vector3i& d = grid.dims;
-  const long sx = d.x() + 2, sy = d.y() + 2, sz = d.z() + 2, sxy = sx * sy;
-  // Every byte is written once: the padding zero, the grid's voxels in chunks that the compiler turns
-  // into vector compares.
+  const long sx = d.x() + 2, sy = d.y() + 2, sz = d.z() + 2;
   Scratch& scratch = scratch_space();
-  const auto voxels = static_cast<std::size_t>(sxy * sz);
-  if (scratch.inside_size < voxels) scratch.inside.reset(new std::uint8_t[voxels]), scratch.inside_size = voxels;
-  std::uint8_t* const inside = scratch.inside.get();
-  // Per padded row (y, z), the first and one past the last voxel inside: most of a person's box is
-  // empty, and the cubes of a row need looking at only where one of their four rows has voxels inside
-  // (the trimming of Schroeder, Maynard & Geveci's flying edges).
-  std::vector<int> row_begin(static_cast<std::size_t>(sy * sz), 0), row_end(row_begin.size(), 0);
-  std::fill_n(&inside[0], sxy, 0);
-  std::fill_n(&inside[(sz - 1) * sxy], sxy, 0);
+  scratch.outside.assign(static_cast<std::size_t>(d.x()), 0.0f);
+  auto values = [&](long y, long z) -> const float* { // padded row (y, z), value of padded x at [x − 1]
+    if (y < 1 || z < 1 || y > d.y() || z > d.z()) return scratch.outside.data();
+    return &grid.value[grid.index(0, static_cast<int>(y - 1), static_cast<int>(z - 1))];
+  };
+  auto at = [&](const float* row, long x) { return x >= 1 && x <= d.x() ? row[x - 1] : 0.0f; };
+
+  // Per padded voxel row, its first and one past its last voxel inside (the trimming of Schroeder,
+  // Maynard & Geveci's flying edges): the cubes of a row need looking at only where one of their four
+  // rows has voxels inside.
+  std::vector<int>&row_begin = scratch.row_begin, &row_end = scratch.row_end;
+  row_begin.assign(static_cast<std::size_t>(sy * sz), 0);
+  row_end.assign(row_begin.size(), 0);
   parallel_for(static_cast<std::size_t>(d.z()), [&](std::size_t z) {
-    std::uint8_t* layer = &inside[static_cast<long>(z + 1) * sxy];
-    std::fill_n(layer, sx, 0);
-    std::fill_n(layer + (sy - 1) * sx, sx, 0);
     for (int y = 0; y < d.y(); ++y) {
-      const float* row = &grid.value[grid.index(0, y, static_cast<int>(z))];
       const long r = static_cast<long>(z + 1) * sy + y + 1;
-      std::uint8_t* out = &inside[r * sx + 1];
-      out[-1] = out[d.x()] = 0;
-      constexpr int kChunk = 16;
-      int x = 0;
-      for (; x + kChunk <= d.x(); x += kChunk) {
-        std::uint8_t chunk[kChunk];
-        for (int k = 0; k < kChunk; ++k) chunk[k] = row[x + k] > iso;
-        std::copy_n(chunk, kChunk, out + x);
-      }
-      for (; x < d.x(); ++x) out[x] = row[x] > iso;
-      int begin = 0, end = d.x();
-      while (begin < end && !out[begin]) ++begin;
-      while (end > begin && !out[end - 1]) --end;
-      if (begin < end) row_begin[r] = begin + 1, row_end[r] = end + 1;
+      std::tie(row_begin[r], row_end[r]) = inside_range(values(y + 1, static_cast<long>(z + 1)), d.x(), iso);
     }
   });
-  // The cubes of cube row (y, z) that may be crossed: [begin, end).
-  auto cube_range = [&](long y, long z, long& begin, long& end) {
-    begin = sx, end = 0;
-    for (long r : {z * sy + y, z * sy + y + 1, (z + 1) * sy + y, (z + 1) * sy + y + 1})
-      if (row_end[r] > row_begin[r]) begin = std::min<long>(begin, row_begin[r] - 1), end = std::max<long>(end, row_end[r]);
-  };
-  std::array<long, 8> corner;
-  for (int i = 0; i < 8; ++i) corner[i] = (i & 1) + ((i >> 1) & 1) * sx + ((i >> 2) & 1) * sxy;
 
   // Layer z's crossed cubes (neither all inside nor all outside) own their triangles and the vertices
   // they own by their case (the crossed edges that leave their lowest corner towards +x, +y, +z, then
   // their loop centres), numbered in scan order. Counting first, then filling at offsets from the layers'
   // prefix sums, makes the output the same whatever the thread count, without a map from edges to
-  // vertices; the interior of the body, all inside, is passed over once. Each layer keeps only its
-  // crossed cubes, in scan order, with the number of their first vertex within the layer: a cube finds
-  // the vertices of its neighbours' edges by walking the lists of the four rows it touches alongside its
-  // own, as flying edges walks its edge rows, and nothing of the size of the grid is allocated but the
-  // inside bits.
+  // vertices. Each layer keeps, per cube of its rows' ranges, its case and the number of its first vertex
+  // within the layer, so that a cube finds the vertex of any of its edges in the lists of the cube row
+  // that owns it, at a known x; nothing of the size of the grid is allocated. The last padded row and
+  // layer hold no cubes: their ranges stay empty.
   if (scratch.layers.size() < static_cast<std::size_t>(sz)) scratch.layers.resize(static_cast<std::size_t>(sz));
   std::vector<Layer>& layers = scratch.layers;
-  layers[static_cast<std::size_t>(sz - 1)].cube.clear(); // the last padded layer holds no crossed cubes
+  layers[static_cast<std::size_t>(sz - 1)].rows.assign(static_cast<std::size_t>(sy), CubeRow{});
   std::vector<long> layer_vertices(static_cast<std::size_t>(sz), 0), layer_triangles(layer_vertices.size(), 0);
   parallel_for(static_cast<std::size_t>(sz - 1), [&](std::size_t index) {
     const long z = static_cast<long>(index);
     Layer& layer = layers[index];
-    layer.cube.clear();
-    layer.first.clear();
-    layer.cases.clear();
-    layer.row_begin.assign(static_cast<std::size_t>(sy), 0);
-    layer.row_end.assign(static_cast<std::size_t>(sy), 0);
-    std::vector<std::uint8_t> column(static_cast<std::size_t>(sx + 1)), cases(static_cast<std::size_t>(sx));
+    layer.rows.resize(static_cast<std::size_t>(sy));
+    long size = 0;
+    for (long y = 0; y < sy; ++y) {
+      CubeRow& row = layer.rows[y];
+      row = CubeRow{};
+      if (y == sy - 1) break;
+      long begin = sx, end = 0;
+      for (long r : {z * sy + y, z * sy + y + 1, (z + 1) * sy + y, (z + 1) * sy + y + 1})
+        if (row_end[r] > row_begin[r]) begin = std::min<long>(begin, row_begin[r] - 1), end = std::max<long>(end, row_end[r]);
+      if (begin >= end) continue;
+      row = {static_cast<int>(begin), static_cast<int>(end), size - begin};
+      size += end - begin;
+    }
+    layer.cases.resize(static_cast<std::size_t>(size));
+    layer.first.resize(static_cast<std::size_t>(size));
+    std::vector<std::uint8_t> column(static_cast<std::size_t>(sx + 1));
     int vertices = 0;
     long triangles = 0;
     for (long y = 0; y < sy - 1; ++y) {
-      long begin, end;
-      cube_range(y, z, begin, end);
-      layer.row_begin[y] = static_cast<int>(layer.cube.size());
-      if (begin < end) {
-        const long row = (z * sy + y) * sx;
-        const std::uint8_t *r0 = &inside[row], *r1 = r0 + sx, *r2 = r0 + sxy, *r3 = r2 + sx;
-        // The inside bits of each column of four corners, then each cube's case from its two columns.
-        for (long x = begin; x <= end; ++x)
-          column[x] = static_cast<std::uint8_t>(r0[x] | r1[x] << 2 | r2[x] << 4 | r3[x] << 6);
-        for (long x = begin; x < end; ++x) cases[x] = static_cast<std::uint8_t>(column[x] | column[x + 1] << 1);
-        for (long x = begin; x < end; ++x) {
-          const int c = cases[x];
-          if (c == 0 || c == 255) continue;
-          layer.cube.push_back(row + x);
-          layer.first.push_back(vertices);
-          layer.cases.push_back(static_cast<std::uint8_t>(c));
-          vertices += flat.owned[c];
-          triangles += flat.triangles[c];
-        }
+      const CubeRow& row = layer.rows[y];
+      if (row.begin == row.end) continue;
+      // The inside bits of each column of four corners (padding voxels at the rows' ends are outside),
+      // then each cube's case from its two columns.
+      const float *v0 = values(y, z), *v1 = values(y + 1, z), *v2 = values(y, z + 1), *v3 = values(y + 1, z + 1);
+      const long lo = std::max<long>(row.begin, 1), hi = std::min<long>(row.end, d.x());
+      column[row.begin] = column[row.end] = 0;
+      auto bits = [&](long x) {
+        return static_cast<std::uint8_t>((v0[x - 1] > iso) | (v1[x - 1] > iso) << 2 | (v2[x - 1] > iso) << 4 |
+                                         (v3[x - 1] > iso) << 6);
+      };
+      long x = lo;
+      for (; x + kChunk <= hi + 1; x += kChunk) {
+        std::uint8_t chunk[kChunk];
+        for (int k = 0; k < kChunk; ++k) chunk[k] = bits(x + k);
+        std::copy_n(chunk, kChunk, &column[x]);
       }
-      layer.row_end[y] = static_cast<int>(layer.cube.size());
+      for (; x <= hi; ++x) column[x] = bits(x);
+      std::uint8_t* cases = &layer.cases[row.offset];
+      int* first = &layer.first[row.offset];
+      for (long x = row.begin; x < row.end; ++x) {
+        const int c = column[x] | column[x + 1] << 1;
+        cases[x] = static_cast<std::uint8_t>(c);
+        first[x] = vertices;
+        vertices += flat.owned[c];
+        triangles += flat.triangles[c];
+      }
     }
     layer_vertices[index + 1] = vertices;
     layer_triangles[index + 1] = triangles;
@@ -272,56 +310,52 @@ TriangleSoup marching_cubes(const VoxelGrid& grid, float iso) {
     layer_vertices[z] += layer_vertices[z - 1];
     layer_triangles[z] += layer_triangles[z - 1];
   }
-  // The number, within cube c's own vertices, of its vertex on the edge along axis (when crossed).
-  std::array<std::array<std::uint8_t, 3>, 256> rank{};
-  for (int c = 0; c < 256; ++c)
-    for (int axis = 0, n = 0; axis < 3; ++axis) {
-      rank[c][axis] = static_cast<std::uint8_t>(n);
-      n += (c & 1) != ((c >> (1 << axis)) & 1);
-    }
 
   TriangleSoup soup;
   soup.vertices.resize(static_cast<std::size_t>(layer_vertices.back()));
   soup.triangles.resize(static_cast<std::size_t>(layer_triangles.back()));
-  auto value = [&](long x, long y, long z) {
-    if (x < 1 || y < 1 || z < 1 || x > d.x() || y > d.y() || z > d.z()) return 0.0f;
-    return grid.value[grid.index(static_cast<int>(x - 1), static_cast<int>(y - 1), static_cast<int>(z - 1))];
-  };
-  // Where the iso value crosses the edge from padded voxel (x, y, z), of value va, along axis, kept 1%
-  // inside it so that no triangle collapses.
+  auto value = [&](long x, long y, long z) { return at(values(y, z), x); };
+  // Where the iso value crosses the edge between values va and vb, as a fraction of the edge from va's
+  // end, kept 1% inside it so that no triangle collapses.
+  auto crossing = [&](float va, float vb) { return std::clamp(static_cast<double>(iso - va) / (vb - va), 0.01, 0.99); };
   auto edge_position = [&](long x, long y, long z, float va, int axis) {
     const float vb = value(x + (axis == 0), y + (axis == 1), z + (axis == 2));
-    const double s = std::clamp(static_cast<double>(iso - va) / (vb - va), 0.01, 0.99);
     Eigen::Vector3d v(static_cast<double>(x - 1), static_cast<double>(y - 1), static_cast<double>(z - 1));
-    v[axis] += s;
+    v[axis] += crossing(va, vb);
     return Eigen::Vector3d(grid.origin + grid.voxel * v);
   };
+  const double h = grid.voxel;
   parallel_for(static_cast<std::size_t>(sz - 1), [&](std::size_t index) {
     const long z = static_cast<long>(index);
     const Layer& layer = layers[index];
+    const Layer& above = layers[index + 1];
     long next_triangle = layer_triangles[index];
+    const double pz = grid.origin.z() + h * static_cast<double>(z - 1);
     for (long y = 0; y < sy - 1; ++y) {
-      // Cursors into the crossed cubes of rows (y, z), (y + 1, z), (y, z + 1), (y + 1, z + 1), by a
-      // corner's y and z bits; each moves forward only, as this row's cubes do, and the owner of an
-      // edge at corner a is the cube at the cursor of a's row or the next one. The last padded row and
-      // layer hold no crossed cubes.
-      std::array<const Layer*, 4> near{};
-      std::array<int, 4> cursor{};
-      for (int k = 0; k < 4; ++k) {
-        near[k] = &layers[index + (k >> 1)];
-        const long r = y + (k & 1);
-        cursor[k] = r < sy - 1 && index + (k >> 1) < static_cast<std::size_t>(sz - 1) ? near[k]->row_begin[r] : 0;
-      }
-      for (int i = layer.row_begin[y]; i < layer.row_end[y]; ++i) {
-        const long p = layer.cube[i];
-        const int c = layer.cases[i];
-        const long x = p - (z * sy + y) * sx;
-        int next = static_cast<int>(layer_vertices[index]) + layer.first[i];
-        const int first = next;
+      const CubeRow& row = layer.rows[y];
+      if (row.begin == row.end) continue;
+      // The cube rows that own the edges of this row's cubes, by a corner's y and z bits.
+      const std::array<const Layer*, 4> owner = {&layer, &layer, &above, &above};
+      const std::array<long, 4> offset = {row.offset, layer.rows[y + 1].offset, above.rows[y].offset,
+                                          above.rows[y + 1].offset};
+      const std::array<long, 4> base = {layer_vertices[index], layer_vertices[index], layer_vertices[index + 1],
+                                        layer_vertices[index + 1]};
+      const float *v0 = values(y, z), *vy = values(y + 1, z), *vz = values(y, z + 1);
+      const double py = grid.origin.y() + h * static_cast<double>(y - 1);
+      for (long x = row.begin; x < row.end; ++x) {
+        const int c = layer.cases[row.offset + x];
+        if (c == 0 || c == 255) continue;
+        const int first = static_cast<int>(layer_vertices[index]) + layer.first[row.offset + x];
+        int next = first;
         if (flat.owned[c] != 0) {
-          const float va = value(x, y, z);
-          for (int axis = 0; axis < 3; ++axis)
-            if ((c & 1) != ((c >> (1 << axis)) & 1)) soup.vertices[next++] = edge_position(x, y, z, va, axis);
+          const float va = at(v0, x);
+          const double gx = static_cast<double>(x - 1), px = grid.origin.x() + h * gx;
+          const int b0 = c & 1;
+          if (b0 != ((c >> 1) & 1)) soup.vertices[next++] = {grid.origin.x() + h * (gx + crossing(va, at(v0, x + 1))), py, pz};
+          if (b0 != ((c >> 2) & 1))
+            soup.vertices[next++] = {px, grid.origin.y() + h * (static_cast<double>(y - 1) + crossing(va, at(vy, x))), pz};
+          if (b0 != ((c >> 4) & 1))
+            soup.vertices[next++] = {px, py, grid.origin.z() + h * (static_cast<double>(z - 1) + crossing(va, at(vz, x)))};
           for (const auto& loop : table[c].centred_loops) {
             Eigen::Vector3d sum = Eigen::Vector3d::Zero();
             for (int e : loop) {
@@ -332,11 +366,6 @@ TriangleSoup marching_cubes(const VoxelGrid& grid, float iso) {
             soup.vertices[next++] = sum / static_cast<double>(loop.size());
           }
         }
-        // Each cursor at the first crossed cube of its row at or after this cube's x.
-        for (int k = 0; k < 4; ++k) {
-          const long here = p + (k & 1) * sx + (k >> 1) * sxy;
-          while (cursor[k] < static_cast<int>(near[k]->cube.size()) && near[k]->cube[cursor[k]] < here) ++cursor[k];
-        }
         const int centres = first + flat.owned[c] - flat.centres[c];
         for (int t = flat.first[c]; t < flat.first[c + 1]; ++t) {
           auto& out = soup.triangles[static_cast<std::size_t>(next_triangle++)];
@@ -346,13 +375,10 @@ TriangleSoup marching_cubes(const VoxelGrid& grid, float iso) {
               out[k] = centres + s - 12;
               continue;
             }
-            // The edge's owner: the cube at corner a, which is crossed, as the edge is.
-            const int a = kEdges[s].a, row = a >> 1;
-            const long q = p + corner[a];
-            const Layer& owner = *near[row];
-            const int j = cursor[row] + (owner.cube[cursor[row]] < q);
-            out[k] = static_cast<int>(layer_vertices[index + (a >> 2)]) + owner.first[j] +
-                     rank[owner.cases[j]][kEdges[s].axis];
+            // The edge's owner is crossed, as the edge is, so it lies in its row's range.
+            const EdgeOwner& o = kOwners[s];
+            const long i = offset[o.row] + x + o.dx;
+            out[k] = static_cast<int>(base[o.row]) + owner[o.row]->first[i] + flat.rank[owner[o.row]->cases[i]][o.axis];
           }
         }
       }
