@@ -315,47 +315,52 @@ TriangleSoup marching_cubes(const VoxelGrid& grid, float iso) {
   soup.vertices.resize(static_cast<std::size_t>(layer_vertices.back()));
   soup.triangles.resize(static_cast<std::size_t>(layer_triangles.back()));
   auto value = [&](long x, long y, long z) { return at(values(y, z), x); };
-  // Where the iso value crosses the edge between values va and vb, as a fraction of the edge from va's
-  // end, kept 1% inside it so that no triangle collapses.
-  auto crossing = [&](float va, float vb) { return std::clamp(static_cast<double>(iso - va) / (vb - va), 0.01, 0.99); };
+  // Where the iso value crosses the edge from padded voxel (x, y, z), of value va, along axis, kept 1%
+  // inside it so that no triangle collapses.
   auto edge_position = [&](long x, long y, long z, float va, int axis) {
     const float vb = value(x + (axis == 0), y + (axis == 1), z + (axis == 2));
     Eigen::Vector3d v(static_cast<double>(x - 1), static_cast<double>(y - 1), static_cast<double>(z - 1));
-    v[axis] += crossing(va, vb);
+    v[axis] += std::clamp(static_cast<double>(iso - va) / (vb - va), 0.01, 0.99);
     return Eigen::Vector3d(grid.origin + grid.voxel * v);
   };
-  const double h = grid.voxel;
+  const double h = grid.voxel, ox = grid.origin.x(), oy = grid.origin.y(), oz = grid.origin.z();
+  const float level = iso; // a copy the compiler need not reload after every store
+  Eigen::Vector3d* const vertices = soup.vertices.data();
+  std::array<int, 3>* const triangles = soup.triangles.data();
+  const std::int8_t* const slots = flat.slot.data();
   parallel_for(static_cast<std::size_t>(sz - 1), [&](std::size_t index) {
     const long z = static_cast<long>(index);
     const Layer& layer = layers[index];
     const Layer& above = layers[index + 1];
-    long next_triangle = layer_triangles[index];
-    const double pz = grid.origin.z() + h * static_cast<double>(z - 1);
+    const int base = static_cast<int>(layer_vertices[index]), base_above = static_cast<int>(layer_vertices[index + 1]);
+    std::array<int, 3>* out = triangles + layer_triangles[index];
+    const double gz = static_cast<double>(z - 1), pz = oz + h * gz;
+    // The lists of the cube rows that own the edges of a row's cubes, by a corner's y and z bits.
+    const std::array<const std::uint8_t*, 4> cases = {layer.cases.data(), layer.cases.data(), above.cases.data(),
+                                                      above.cases.data()};
+    const std::array<const int*, 4> first = {layer.first.data(), layer.first.data(), above.first.data(),
+                                             above.first.data()};
+    const std::array<int, 4> owner_base = {base, base, base_above, base_above};
     for (long y = 0; y < sy - 1; ++y) {
       const CubeRow& row = layer.rows[y];
       if (row.begin == row.end) continue;
-      // The cube rows that own the edges of this row's cubes, by a corner's y and z bits.
-      const std::array<const Layer*, 4> owner = {&layer, &layer, &above, &above};
       const std::array<long, 4> offset = {row.offset, layer.rows[y + 1].offset, above.rows[y].offset,
                                           above.rows[y + 1].offset};
-      const std::array<long, 4> base = {layer_vertices[index], layer_vertices[index], layer_vertices[index + 1],
-                                        layer_vertices[index + 1]};
       const float *v0 = values(y, z), *vy = values(y + 1, z), *vz = values(y, z + 1);
-      const double py = grid.origin.y() + h * static_cast<double>(y - 1);
+      const double gy = static_cast<double>(y - 1), py = oy + h * gy;
       for (long x = row.begin; x < row.end; ++x) {
-        const int c = layer.cases[row.offset + x];
+        const int c = cases[0][row.offset + x];
         if (c == 0 || c == 255) continue;
-        const int first = static_cast<int>(layer_vertices[index]) + layer.first[row.offset + x];
-        int next = first;
-        if (flat.owned[c] != 0) {
-          const float va = at(v0, x);
-          const double gx = static_cast<double>(x - 1), px = grid.origin.x() + h * gx;
-          const int b0 = c & 1;
-          if (b0 != ((c >> 1) & 1)) soup.vertices[next++] = {grid.origin.x() + h * (gx + crossing(va, at(v0, x + 1))), py, pz};
-          if (b0 != ((c >> 2) & 1))
-            soup.vertices[next++] = {px, grid.origin.y() + h * (static_cast<double>(y - 1) + crossing(va, at(vy, x))), pz};
-          if (b0 != ((c >> 4) & 1))
-            soup.vertices[next++] = {px, py, grid.origin.z() + h * (static_cast<double>(z - 1) + crossing(va, at(vz, x)))};
+        const int own = base + first[0][row.offset + x];
+        int next = own;
+        const float va = at(v0, x);
+        const double gx = static_cast<double>(x - 1), px = ox + h * gx;
+        auto crossing = [&](float vb) { return std::clamp(static_cast<double>(level - va) / (vb - va), 0.01, 0.99); };
+        const int b0 = c & 1;
+        if (b0 != ((c >> 1) & 1)) vertices[next++] = {ox + h * (gx + crossing(at(v0, x + 1))), py, pz};
+        if (b0 != ((c >> 2) & 1)) vertices[next++] = {px, oy + h * (gy + crossing(at(vy, x))), pz};
+        if (b0 != ((c >> 4) & 1)) vertices[next++] = {px, py, oz + h * (gz + crossing(at(vz, x)))};
+        if (flat.centres[c] != 0)
           for (const auto& loop : table[c].centred_loops) {
             Eigen::Vector3d sum = Eigen::Vector3d::Zero();
             for (int e : loop) {
@@ -363,24 +368,19 @@ TriangleSoup marching_cubes(const VoxelGrid& grid, float iso) {
               const long ax = x + (a & 1), ay = y + ((a >> 1) & 1), az = z + ((a >> 2) & 1);
               sum += edge_position(ax, ay, az, value(ax, ay, az), kEdges[e].axis);
             }
-            soup.vertices[next++] = sum / static_cast<double>(loop.size());
+            vertices[next++] = sum / static_cast<double>(loop.size());
           }
-        }
-        const int centres = first + flat.owned[c] - flat.centres[c];
-        for (int t = flat.first[c]; t < flat.first[c + 1]; ++t) {
-          auto& out = soup.triangles[static_cast<std::size_t>(next_triangle++)];
-          for (int k = 0; k < 3; ++k) {
-            const int s = flat.slot[3 * t + k];
-            if (s >= 12) {
-              out[k] = centres + s - 12;
+        for (const std::int8_t *s = slots + 3 * flat.first[c], *end = slots + 3 * flat.first[c + 1]; s != end; ++out)
+          for (int k = 0; k < 3; ++k, ++s) {
+            if (*s >= 12) {
+              (*out)[k] = next - flat.centres[c] + *s - 12;
               continue;
             }
             // The edge's owner is crossed, as the edge is, so it lies in its row's range.
-            const EdgeOwner& o = kOwners[s];
+            const EdgeOwner& o = kOwners[*s];
             const long i = offset[o.row] + x + o.dx;
-            out[k] = static_cast<int>(base[o.row]) + owner[o.row]->first[i] + flat.rank[owner[o.row]->cases[i]][o.axis];
+            (*out)[k] = owner_base[o.row] + first[o.row][i] + flat.rank[cases[o.row][i]][o.axis];
           }
-        }
       }
     }
   });
