@@ -201,6 +201,7 @@ bool any_above(const float* v, float iso) {
 std::pair<int, int> inside_range(const float* row, int n, float iso) {
   int begin = 0;
   while (begin + kChunk <= n && !any_above(row + begin, iso)) begin += kChunk;
+  if (begin + kChunk > n && n >= kChunk && !any_above(row + n - kChunk, iso)) return {0, 0};
   while (begin < n && !(row[begin] > iso)) ++begin;
   if (begin == n) return {0, 0};
   int end = n;
@@ -271,28 +272,32 @@ TriangleSoup marching_cubes(const VoxelGrid& grid, float iso) {
     }
     layer.cases.resize(static_cast<std::size_t>(size));
     layer.first.resize(static_cast<std::size_t>(size));
-    std::vector<std::uint8_t> column(static_cast<std::size_t>(sx + 1));
+    std::vector<std::uint8_t> column(static_cast<std::size_t>(sx), 0);
     int vertices = 0;
     long triangles = 0;
     for (long y = 0; y < sy - 1; ++y) {
       const CubeRow& row = layer.rows[y];
       if (row.begin == row.end) continue;
-      // The inside bits of each column of four corners (padding voxels at the rows' ends are outside),
-      // then each cube's case from its two columns.
+      // The inside bits of each column of four corners, then each cube's case from its two columns. The
+      // columns are compared in chunks, the last one moved back to end with the row: bits beyond the
+      // range are as true as those in it; the padding columns at either end stay 0.
       const float *v0 = values(y, z), *v1 = values(y + 1, z), *v2 = values(y, z + 1), *v3 = values(y + 1, z + 1);
-      const long lo = std::max<long>(row.begin, 1), hi = std::min<long>(row.end, d.x());
-      column[row.begin] = column[row.end] = 0;
       auto bits = [&](long x) {
         return static_cast<std::uint8_t>((v0[x - 1] > iso) | (v1[x - 1] > iso) << 2 | (v2[x - 1] > iso) << 4 |
                                          (v3[x - 1] > iso) << 6);
       };
-      long x = lo;
-      for (; x + kChunk <= hi + 1; x += kChunk) {
-        std::uint8_t chunk[kChunk];
-        for (int k = 0; k < kChunk; ++k) chunk[k] = bits(x + k);
-        std::copy_n(chunk, kChunk, &column[x]);
+      const long lo = std::max<long>(row.begin, 1), hi = std::min<long>(row.end, d.x());
+      if (d.x() < kChunk) {
+        for (long x = lo; x <= hi; ++x) column[x] = bits(x);
+      } else {
+        for (long x = lo;; x += kChunk) {
+          x = std::min<long>(x, d.x() + 1 - kChunk);
+          std::uint8_t chunk[kChunk];
+          for (int k = 0; k < kChunk; ++k) chunk[k] = bits(x + k);
+          std::copy_n(chunk, kChunk, &column[x]);
+          if (x + kChunk > hi) break;
+        }
       }
-      for (; x <= hi; ++x) column[x] = bits(x);
       std::uint8_t* cases = &layer.cases[row.offset];
       int* first = &layer.first[row.offset];
       for (long x = row.begin; x < row.end; ++x) {
