@@ -2,6 +2,7 @@
 
 #include "libshared/error.h"
 #include "libshared/parallel_for.h"
+#include "libshared/populated.h"
 
 #include <algorithm>
 #include <cmath>
@@ -132,14 +133,35 @@ struct ViewOrder {
   }
 };
 
+// What the views said of a cell: the votes of the views that decided all of it, and which views left it
+// open (Mixed or NoAccept). A view that decides a cell decides every finer cell and point in it alike
+// (they project inside the cell's rectangle), so these ask only the open views: near a silhouette's edge
+// that is the one or two views whose edge it is, not all N.
+struct Decided {
+  int rejects = 0, accepts = 0;
+  unsigned char* open = nullptr; // per view: 1 = its vote depends on the point
+};
+
+// One worker's view order and the open-view flags of each level of its walk, the root's all open.
+struct Walk {
+  ViewOrder order;
+  std::vector<unsigned char> open;
+  static constexpr int kLevels = 8; // the walks are at most 5 levels deep (16 down to 1)
+  explicit Walk(std::size_t n) : order(n), open(kLevels * n, 1) {}
+  Decided root() { return {0, 0, open.data()}; }
+  // The flags for the level below `d`.
+  unsigned char* below(const Decided& d) { return d.open + order.view.size(); }
+};
+
 struct Carver {
   std::vector<View> views;
   int max_rejects = 0; // N − K
   bool outside_rejects = true;
 
-  bool keep_point(const Eigen::Vector3d& X, ViewOrder& order) const {
-    int rejects = 0, accepts = 0;
+  bool keep_point(const Eigen::Vector3d& X, ViewOrder& order, const Decided& cell) const {
+    int rejects = cell.rejects, accepts = cell.accepts;
     for (std::size_t i = 0; i < order.view.size(); ++i) {
+      if (!cell.open[order.view[i]]) continue;
       Vote vote = point_vote(views[order.view[i]], X, outside_rejects);
       if (vote == Vote::Reject && ++rejects > max_rejects) {
         order.rejected_by(i);
@@ -150,11 +172,15 @@ struct Carver {
     return accepts >= 2;
   }
 
-  // 1: every point is kept, 0: none is, −1: it depends.
-  int classify(const Eigen::AlignedBox3d& box, ViewOrder& order) const {
-    int rejects = 0, maybe_rejects = 0, accepts = 0, maybe_accepts = 0;
+  // 1: every point is kept, 0: none is, −1: it depends, and then `inner` holds what the views decided
+  // of the box (its open flags filled in; `cell`, the enclosing cell, decides the views it closed).
+  int classify(const Eigen::AlignedBox3d& box, ViewOrder& order, const Decided& cell, Decided& inner) const {
+    int rejects = cell.rejects, maybe_rejects = 0, accepts = cell.accepts, maybe_accepts = 0;
     for (std::size_t i = 0; i < order.view.size(); ++i) {
-      switch (box_vote(views[order.view[i]], box, outside_rejects)) {
+      const int v = order.view[i];
+      inner.open[v] = 0;
+      if (!cell.open[v]) continue;
+      switch (box_vote(views[v], box, outside_rejects)) {
       case Vote::Reject:
         if (++rejects > max_rejects) {
           order.rejected_by(i);
@@ -162,13 +188,14 @@ struct Carver {
         }
         break;
       case Vote::Accept: ++accepts; break;
-      case Vote::Mixed: ++maybe_rejects, ++maybe_accepts; break;
-      case Vote::NoAccept: ++maybe_rejects; break;
+      case Vote::Mixed: ++maybe_rejects, ++maybe_accepts, inner.open[v] = 1; break;
+      case Vote::NoAccept: ++maybe_rejects, inner.open[v] = 1; break;
       case Vote::None: break;
       }
     }
     if (accepts + maybe_accepts < 2) return 0; // no point of it can reach two accepting views
     if (rejects + maybe_rejects <= max_rejects && accepts >= 2) return 1;
+    inner.rejects = rejects, inner.accepts = accepts;
     return -1;
   }
 };
@@ -229,9 +256,10 @@ Carver make_carver(const Rig& rig, const std::vector<cv::Mat>& masks, int min_vi
 constexpr int kBlock = 16; // voxels per side of the coarsest cells; a power of two
 
 // A voxel of a cell that the views left undecided: the fraction of its s³ sample points that are kept
-// (the centre alone when s = 1). Deciding it as a box first would cost as many projections as its samples.
+// (the centre alone when s = 1), asking only the views that `cell` left open. Deciding it as a box first
+// would cost as many projections as its samples.
 void sample_voxel(const Carver& carver, const VoxelGrid& grid, const Eigen::Vector3i& voxel, int subsamples,
-                  ViewOrder& order, std::vector<float>& value) {
+                  ViewOrder& order, const Decided& cell, std::vector<float>& value) {
   const double h = grid.voxel;
   const Eigen::Vector3d centre = grid.origin + h * voxel.cast<double>();
   int kept = 0;
@@ -240,24 +268,26 @@ void sample_voxel(const Carver& carver, const VoxelGrid& grid, const Eigen::Vect
       for (int i = 0; i < subsamples; ++i) {
         Eigen::Vector3d offset = (Eigen::Vector3d(i, j, k) + Eigen::Vector3d::Constant(0.5)) / subsamples -
                                  Eigen::Vector3d::Constant(0.5);
-        kept += carver.keep_point(subsamples == 1 ? centre : centre + h * offset, order);
+        kept += carver.keep_point(subsamples == 1 ? centre : centre + h * offset, order, cell);
       }
   value[grid.index(voxel.x(), voxel.y(), voxel.z())] = static_cast<float>(kept) / (subsamples * subsamples * subsamples);
 }
 
-// Carves the cell of `size` voxels at `first` (voxel index of its lowest corner) into `out`.
+// Carves the cell of `size` voxels at `first` (voxel index of its lowest corner), inside the cell that
+// `enclosing` describes, into `value`.
 void carve_cell(const Carver& carver, const VoxelGrid& grid, const Eigen::Vector3i& first, int size,
-                int subsamples, ViewOrder& order, std::vector<float>& value) {
+                int subsamples, Walk& walk, const Decided& enclosing, std::vector<float>& value) {
   const Eigen::Vector3i last = (first + Eigen::Vector3i::Constant(size)).cwiseMin(grid.dims);
   if ((last.array() <= first.array()).any()) return;
   const double h = grid.voxel;
   if (size == 1) {
-    sample_voxel(carver, grid, first, subsamples, order, value);
+    sample_voxel(carver, grid, first, subsamples, walk.order, enclosing, value);
     return;
   }
   Eigen::AlignedBox3d box(grid.origin + h * (first.cast<double>() - Eigen::Vector3d::Constant(0.5)),
                           grid.origin + h * (last.cast<double>() - Eigen::Vector3d::Constant(0.5)));
-  int c = carver.classify(box, order);
+  Decided cell{0, 0, walk.below(enclosing)};
+  const int c = carver.classify(box, walk.order, enclosing, cell);
   if (c == 0) return;
   if (c == 1) {
     for (int z = first.z(); z < last.z(); ++z)
@@ -268,7 +298,7 @@ void carve_cell(const Carver& carver, const VoxelGrid& grid, const Eigen::Vector
   const int half = size / 2;
   for (int i = 0; i < 8; ++i)
     carve_cell(carver, grid, first + half * Eigen::Vector3i(i & 1, (i >> 1) & 1, (i >> 2) & 1), half, subsamples,
-               order, value);
+               walk, cell, value);
 }
 
 VoxelGrid carve(const Carver& carver, const Eigen::AlignedBox3d& box, double voxel, int subsamples) {
@@ -281,15 +311,15 @@ VoxelGrid carve(const Carver& carver, const Eigen::AlignedBox3d& box, double vox
   double cells = static_cast<double>(grid.dims.x()) * grid.dims.y() * grid.dims.z();
   if (cells > 2e9) throw UsageError("the box holds " + std::to_string(static_cast<long>(cells)) +
                                     " voxels: choose a larger --voxel or a smaller --box");
-  grid.value.assign(static_cast<std::size_t>(cells), 0.0f);
+  assign_populated(grid.value, static_cast<std::size_t>(cells), 0.0f);
   Eigen::Vector3i blocks = (grid.dims.array() + kBlock - 1) / kBlock;
   const std::size_t n = static_cast<std::size_t>(blocks.x()) * blocks.y() * blocks.z();
   // Blocks write disjoint voxels, so the result does not depend on the thread count.
   parallel_for(n, [&](std::size_t b) {
     Eigen::Vector3i cell(static_cast<int>(b % blocks.x()), static_cast<int>((b / blocks.x()) % blocks.y()),
                          static_cast<int>(b / (static_cast<std::size_t>(blocks.x()) * blocks.y())));
-    ViewOrder order(carver.views.size());
-    carve_cell(carver, grid, kBlock * cell, kBlock, subsamples, order, grid.value);
+    Walk walk(carver.views.size());
+    carve_cell(carver, grid, kBlock * cell, kBlock, subsamples, walk, walk.root(), grid.value);
   });
   return grid;
 }
@@ -307,22 +337,24 @@ Eigen::AlignedBox3d kept_bounds(const Carver& carver, const Eigen::AlignedBox3d&
   };
   std::vector<Eigen::AlignedBox3d> kept(start * start * start);
   parallel_for(kept.size(), [&](std::size_t item) {
-    ViewOrder order(carver.views.size());
+    Walk scratch(carver.views.size());
     Eigen::AlignedBox3d& box = kept[item];
-    // The cell of `size` finest cells at finest cell `first`.
-    auto walk = [&](auto&& self, const Eigen::Vector3i& first, int size) -> void {
+    // The cell of `size` finest cells at finest cell `first`, inside the cell that `enclosing` describes.
+    auto walk = [&](auto&& self, const Eigen::Vector3i& first, int size, const Decided& enclosing) -> void {
       const Eigen::Vector3d low = cell_min(first);
-      const int c = carver.classify(Eigen::AlignedBox3d(low, low + h * size), order);
+      Decided cell{0, 0, scratch.below(enclosing)};
+      const int c = carver.classify(Eigen::AlignedBox3d(low, low + h * size), scratch.order, enclosing, cell);
       if (c == 0) return;
       if (c == 1 || size == 1) {
         box.extend(low - h), box.extend(cell_min(first + Eigen::Vector3i::Constant(size - 1)) + 2 * h);
         return;
       }
       const int half = size / 2;
-      for (int i = 0; i < 8; ++i) self(self, first + half * Eigen::Vector3i(i & 1, (i >> 1) & 1, (i >> 2) & 1), half);
+      for (int i = 0; i < 8; ++i) self(self, first + half * Eigen::Vector3i(i & 1, (i >> 1) & 1, (i >> 2) & 1), half, cell);
     };
     const int i = static_cast<int>(item);
-    walk(walk, (n / start) * Eigen::Vector3i(i % start, (i / start) % start, i / (start * start)), n / start);
+    walk(walk, (n / start) * Eigen::Vector3i(i % start, (i / start) % start, i / (start * start)), n / start,
+         scratch.root());
   });
   Eigen::AlignedBox3d box;
   for (const auto& b : kept) box.extend(b);
