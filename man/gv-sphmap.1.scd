@@ -25,7 +25,18 @@ its finer vertices arrive, which is what lets narrow limbs survive; on meshes wi
 such as marching-cubes output, it is also what makes the sampling density of the paper's Eq. 1 uniform.
 At full resolution the energy is by default the L4 norm of the stretch (*--final-norm*), which weighs the
 most stretched faces more: where the map stretches the surface most, a geometry image's samples lie
-furthest apart, and there, in the folds between the limbs and the body, its surface cuts corners. Sweeps of the paper's density energy itself (Eqs. 2-3 with D0 = 1) may follow
+furthest apart, and there, in the folds between the limbs and the body, its surface cuts corners.
+
+The stretch also counts how fast the surface turns (Sander et al. 2002's signal-specialised stretch, the
+signal being the surface with its normal): each face's edges are measured as if the face carried its corner
+normals scaled by a length, *--normal-weight* times the square root of the surface's area, besides its
+positions. A face across which the normal turns then counts as larger than it is and gets more of the
+sphere, so that a geometry image puts more samples where a flat cell would cut across the surface, as in
+the folds between the limbs and the body. With the default 0.1 the geometry
+image of the 93k-face person at 255² comes 4-5 dB closer to the mesh than without it, that of the bunny
+at 257² 2 dB; *--normal-weight 0* gives the purely geometric stretch.
+
+Sweeps of the paper's density energy itself (Eqs. 2-3 with D0 = 1) may follow
 (*--density-sweeps*); they are off by default, the stretch optimisation alone giving a density spread
 (max/min) below that of Hoppe's stretch-optimal maps on the bunny.
 
@@ -68,6 +79,10 @@ The result does not depend on *--threads*: vertices are moved colour by colour o
 *--final-norm* _P_
 	The norm of the stretch minimised at full resolution: 2, the L2 stretch, or 4, its L4 norm
 	(default 4).
+
+*--normal-weight* _W_
+	The length that turns the change of the surface normal across a face into stretch, as a fraction of
+	the square root of the surface's area; 0 leaves the geometric stretch alone (default 0.1).
 
 *--density-sweeps* _N_
 	Sweeps of the density energy (Eq. 2, D0 = 1) after the stretch optimisation (default 0).

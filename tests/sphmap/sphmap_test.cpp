@@ -12,8 +12,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <functional>
 #include <iostream>
 
 namespace gv::sphmap {
@@ -133,6 +135,41 @@ TEST(Sphmap, SyntheticActorIsAnEmbedding) {
   Mesh actor = synth::make_actor(1, 0.036).rest;
   ASSERT_TRUE(mesh_topology(actor).sphere_like());
   expect_embedding(actor, spherical_map(actor));
+}
+
+// The share of the sphere that the most curved tenth of the faces gets: the faces whose corner normals
+// differ most.
+double curved_share(Mesh mesh, const std::vector<Vec3>& sphere) {
+  mesh.update_normals();
+  std::vector<std::pair<double, double>> turn_area;
+  for (auto f : mesh.faces()) {
+    std::vector<int> c;
+    for (auto v : mesh.fv_range(f)) c.push_back(v.idx());
+    Vec3 n[3];
+    for (int k = 0; k < 3; ++k) n[k] = mesh.normal(Mesh::VertexHandle(c[k]));
+    double turn = (n[0] - n[1]).sqrnorm() + (n[1] - n[2]).sqrnorm() + (n[2] - n[0]).sqrnorm();
+    turn_area.emplace_back(turn, spherical_area(sphere[c[0]], sphere[c[1]], sphere[c[2]]));
+  }
+  std::sort(turn_area.begin(), turn_area.end(), std::greater<>());
+  double share = 0;
+  for (std::size_t k = 0; k < turn_area.size() / 10; ++k) share += turn_area[k].second;
+  return share / (4 * M_PI);
+}
+
+// The normal term of the stretch (on by default) gives the curved parts (the actor's hands, feet, face and
+// the folds between limbs and body) more of the sphere, and the map stays an embedding. On the 12k-face
+// actor it raises their share by a fifth.
+TEST(Sphmap, NormalTermGivesCurvedFacesMoreRoom) {
+  Mesh actor = synth::make_actor(1, 0.036).rest;
+  SphmapOptions geometric;
+  geometric.normal_weight = 0;
+  auto plain = spherical_map(actor, geometric);
+  auto turned = spherical_map(actor);
+  expect_embedding(actor, turned);
+  double before = curved_share(actor, plain), after = curved_share(actor, turned);
+  std::cout << "most curved tenth of the faces: " << before << " of the sphere, " << after
+            << " with the normal term\n";
+  EXPECT_GT(after, 1.1 * before);
 }
 
 // Every test mesh of ../shared/data/meshes, and Hoppe's reference maps beside ours for the figures.

@@ -89,6 +89,9 @@ int main(int argc, char** argv) {
       ->capture_default_str()->check(CLI::Range(0, 100000));
   app.add_option("--final-norm", o.map.final_norm, "Of the stretch at full resolution: 2 (L2) or 4 (L4, the worst stretch weighs more)")
       ->capture_default_str()->check(CLI::IsMember({2, 4}));
+  app.add_option("--normal-weight", o.map.normal_weight,
+                 "Stretch from the turning of the surface normal too, this length over the root of the surface area")
+      ->capture_default_str()->check(CLI::Range(0.0, 10.0));
   app.add_option("--density-sweeps", o.map.density_sweeps, "Then sweeps of the density energy (Eq. 2, D0 = 1)")
       ->capture_default_str()->check(CLI::Range(0, 100000));
   app.add_option("--epsilon", o.map.epsilon, "Stop the sweeps once no vertex moves further than this")

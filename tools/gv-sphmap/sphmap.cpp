@@ -133,6 +133,25 @@ std::vector<double> represented_area(const Mesh& mesh, const ProgressiveMesh& pm
   return area;
 }
 
+// Unit vertex normals, each the area-weighted mean of its faces' normals, and the surface's total area.
+std::vector<Vec3> vertex_normals(const Mesh& mesh, double& total_area) {
+  std::vector<Vec3> normal(mesh.n_vertices(), Vec3(0, 0, 0));
+  total_area = 0;
+  for (auto f : mesh.faces()) {
+    auto h = mesh.halfedge_handle(f);
+    Vec3 p0 = mesh.point(mesh.from_vertex_handle(h)), p1 = mesh.point(mesh.to_vertex_handle(h));
+    Vec3 p2 = mesh.point(mesh.to_vertex_handle(mesh.next_halfedge_handle(h)));
+    Vec3 n = cross(p1 - p0, p2 - p0);
+    total_area += 0.5 * n.norm();
+    for (auto v : mesh.fv_range(f)) normal[v.idx()] += n;
+  }
+  for (auto& n : normal) {
+    double len = n.norm();
+    if (len > 0) n /= len;
+  }
+  return normal;
+}
+
 } // namespace
 
 std::string topology_problem(const MeshTopology& topology) {
@@ -156,7 +175,10 @@ std::vector<Vec3> spherical_map(const Mesh& mesh, const SphmapOptions& options) 
   std::vector<Vec3> points(mesh.n_vertices());
   for (auto v : mesh.vertices()) points[v.idx()] = mesh.point(v);
   std::vector<double> area = represented_area(mesh, pm);
-  StretchOptions level{options.level_sweeps, options.epsilon};
+  double total_area = 0;
+  std::vector<Vec3> normals = vertex_normals(mesh, total_area);
+  const double normal_length = options.normal_weight * std::sqrt(total_area);
+  StretchOptions level{options.level_sweeps, options.epsilon, false, 2, normal_length};
   std::size_t vertices = 4;
   double next_level = 4 * options.growth;
   Progress progress("sphere", pm.splits.size());
@@ -165,7 +187,7 @@ std::vector<Vec3> spherical_map(const Mesh& mesh, const SphmapOptions& options) 
     area[pm.splits[k].v1] -= area[pm.splits[k].v0];
     progress.step();
     if (++vertices >= next_level && k > 0) {
-      optimise_stretch(refinement.faces(), points, area, refinement.sphere(), level);
+      optimise_stretch(refinement.faces(), points, area, normals, refinement.sphere(), level);
       next_level = vertices * options.growth;
     }
   }
@@ -173,8 +195,9 @@ std::vector<Vec3> spherical_map(const Mesh& mesh, const SphmapOptions& options) 
   check_faces(mesh, faces);
   refine.stop();
   Phase final_stretch("final_stretch");
-  int sweeps = optimise_stretch(faces, points, area, refinement.sphere(),
-                                StretchOptions{options.final_sweeps, options.epsilon, true, options.final_norm});
+  int sweeps = optimise_stretch(faces, points, area, normals, refinement.sphere(),
+                                StretchOptions{options.final_sweeps, options.epsilon, true, options.final_norm,
+                                               normal_length});
   final_stretch.stop();
   stats()["final_stretch_sweeps"] = sweeps;
   Phase density("density");

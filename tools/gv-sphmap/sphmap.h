@@ -19,6 +19,10 @@ struct SphmapOptions {
   int level_sweeps = 5;    // stretch sweeps at each of those levels
   int final_sweeps = 20;   // and at full resolution
   int final_norm = 4;      // of the stretch at full resolution: 2 (L2) or 4 (L4), see stretch.h
+  // The stretch's normal term (stretch.h, normal_length) as a fraction of the square root of the surface's
+  // area, at every level; 0 leaves the geometric stretch alone. 0.1 puts a geometry image's samples where
+  // the surface bends: 4-5 dB closer to the person mesh at 255², 2 dB to the bunny at 257².
+  double normal_weight = 0.1;
   int density_sweeps = 0;  // then sweeps of the density energy (Eq. 2, D0 = 1)
   double epsilon = 1e-4;   // a sweep in which no vertex moves further than this ends the optimisation
 };

@@ -45,13 +45,22 @@ struct RingFace {
 // The target triangle is the surface triangle scaled to the area W that the face stands for: the scaling
 // keeps room on the sphere for the surface the coarse face's collapsed vertices carry (a coarse limb is a
 // thin fan of a few slivers). At full resolution W is the triangle's own area and the target the
-// triangle itself.
-std::array<double, 3> target_edges(const Triangle& t, const std::vector<Vec3>& points, double area) {
+// triangle itself. The normal term (StretchOptions::normal_length) is added unscaled: it measures how much
+// the surface turns across the face, which the scaling does not change.
+std::array<double, 3> target_edges(const Triangle& t, const std::vector<Vec3>& points,
+                                   const std::vector<Vec3>& normals, double normal_length, double area) {
   const Vec3 &p0 = points[t[0]], &p1 = points[t[1]], &p2 = points[t[2]];
   std::array<double, 3> e = {(p2 - p1).sqrnorm(), (p0 - p2).sqrnorm(), (p1 - p0).sqrnorm()};
   double own = 0.5 * OpenMesh::cross(p1 - p0, p2 - p0).norm();
   double scale = area / std::max(own, kMinTargetArea * area);
   for (auto& x : e) x *= scale;
+  if (normal_length > 0) {
+    const double w = normal_length * normal_length;
+    const Vec3 &n0 = normals[t[0]], &n1 = normals[t[1]], &n2 = normals[t[2]];
+    e[0] += w * (n2 - n1).sqrnorm();
+    e[1] += w * (n0 - n2).sqrnorm();
+    e[2] += w * (n1 - n0).sqrnorm();
+  }
   return e;
 }
 
@@ -87,8 +96,8 @@ class VertexEnergy {
 public:
   // The 1-rings of the vertices the faces use, with what the energy needs of each face.
   VertexEnergy(const std::vector<Triangle>& faces, const VertexRings& rings, const std::vector<Vec3>& points,
-               const std::vector<double>& vertex_area, const std::vector<Vec3>& sphere,
-               const StretchOptions& options)
+               const std::vector<double>& vertex_area, const std::vector<Vec3>& normals,
+               const std::vector<Vec3>& sphere, const StretchOptions& options)
       : offset_(rings.offset), ring_(rings.incident.size()), sphere_(sphere) {
     parallel_for(sphere.size(), [&](std::size_t v) {
       for (int k = offset_[v]; k < offset_[v + 1]; ++k) {
@@ -98,7 +107,7 @@ public:
           area = 0.5 * OpenMesh::cross(points[t[1]] - points[t[0]], points[t[2]] - points[t[0]]).norm();
         else
           for (int u : t) area += vertex_area[u] / (offset_[u + 1] - offset_[u]);
-        std::array<double, 3> e = target_edges(t, points, area);
+        std::array<double, 3> e = target_edges(t, points, normals, options.normal_length, area);
         int c = t[0] == static_cast<int>(v) ? 0 : t[1] == static_cast<int>(v) ? 1 : 2;
         ring_[k] = {t[(c + 1) % 3], t[(c + 2) % 3], 0.5 * area, e[c], e[(c + 1) % 3], e[(c + 2) % 3],
                     options.norm == 4};
@@ -205,10 +214,10 @@ double relax(int v, std::vector<Vec3>& sphere, const VertexEnergy& energy) {
 } // namespace
 
 int optimise_stretch(const std::vector<Triangle>& faces, const std::vector<Vec3>& points,
-                     const std::vector<double>& vertex_area, std::vector<Vec3>& sphere,
-                     const StretchOptions& options) {
+                     const std::vector<double>& vertex_area, const std::vector<Vec3>& normals,
+                     std::vector<Vec3>& sphere, const StretchOptions& options) {
   VertexRings rings = vertex_rings(faces, sphere.size());
-  VertexEnergy energy(faces, rings, points, vertex_area, sphere, options);
+  VertexEnergy energy(faces, rings, points, vertex_area, normals, sphere, options);
   int sweep = 0;
   while (sweep < options.sweeps) {
     ++sweep;
