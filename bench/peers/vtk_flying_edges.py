@@ -1,8 +1,11 @@
 #!/usr/bin/python3
 """vtk_flying_edges.py SCENE_DIR NAME [THREADS]: VTK's vtkFlyingEdges3D at iso 0.5 on the dense occupancy
 that gv-hull carved (SCENE_DIR/occupancy.npy, float32 z×y×x, from reconstruction_bench carve), without
-normals, gradients or scalars, as gv's Marching Cubes makes none. Rows "name<TAB>value<TAB>unit" on
-stdout: the best wall time of three runs with its CPU time, and the triangles."""
+normals, gradients or scalars, as gv's Marching Cubes makes none. VTK counts a voxel of value v inside
+when v >= iso, gv when v > iso, and gv-hull's occupancy holds many voxels of exactly 0.5: VTK is given the
+next float above 0.5, so that both mesh the same voxels (the same triangle count). Rows
+"name<TAB>value<TAB>unit" on stdout: the best wall time of three runs with its CPU time, and the
+triangles."""
 import json
 import resource
 import sys
@@ -34,7 +37,7 @@ def main():
     for _ in range(3):
         surface = vtk.vtkFlyingEdges3D()
         surface.SetInputData(image)
-        surface.SetValue(0, 0.5)
+        surface.SetValue(0, float(np.nextafter(np.float32(0.5), np.float32(1))))
         surface.ComputeNormalsOff()
         surface.ComputeGradientsOff()
         surface.ComputeScalarsOff()
