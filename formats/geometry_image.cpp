@@ -1,52 +1,74 @@
 #include "formats/geometry_image.h"
 
+#include "formats/file_kind.h"
 #include "libshared/atomic_output.h"
 #include "libshared/cli.h"
 #include "libshared/error.h"
 
-#include <OpenImageIO/imageio.h>
+#include <OpenEXR/ImfChannelList.h>
+#include <OpenEXR/ImfFrameBuffer.h>
+#include <OpenEXR/ImfHeader.h>
+#include <OpenEXR/ImfInputFile.h>
+#include <OpenEXR/ImfIntAttribute.h>
+#include <OpenEXR/ImfOutputFile.h>
+#include <OpenEXR/ImfStringAttribute.h>
 
 #include <array>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <optional>
+
+#include <Imath/half.h>
 
 namespace gv {
 namespace {
 
 constexpr int max_size = 16385; // 2^14 + 1: far beyond any character, small enough to allocate
 
-// Index of the first channel named one of `names`, if any.
-std::optional<int> find_channel(const OIIO::ImageSpec& spec, std::initializer_list<const char*> names) {
-  for (const char* name : names)
-    for (int c = 0; c < spec.nchannels; ++c)
-      if (spec.channelnames[c] == name) return c;
+// The first line of an OpenEXR exception's message: some span several lines.
+std::string first_line(const std::exception& e) {
+  std::string what = e.what();
+  return what.substr(0, what.find('\n'));
+}
+
+// The first channel named one of `names`, if any.
+std::optional<std::string> find_channel(const Imf::ChannelList& channels, std::initializer_list<std::string> names) {
+  for (const auto& name : names)
+    if (channels.findChannel(name)) return name;
   return std::nullopt;
 }
 
 // The three channels of a vector attribute X/Y/Z, in any of the spellings gv reads.
-std::optional<std::array<int, 3>> find_vector(const OIIO::ImageSpec& spec, const std::string& base) {
-  std::array<int, 3> index{};
+std::optional<std::array<std::string, 3>> find_vector(const Imf::ChannelList& channels, const std::string& base) {
+  std::array<std::string, 3> names;
   const char* upper[] = {"X", "Y", "Z"};
   const char* lower[] = {"x", "y", "z"};
   for (int k = 0; k < 3; ++k) {
-    std::string dotted = base + "." + upper[k], dotted_lower = base + "." + lower[k],
-                bare = base + upper[k], bare_lower = base + lower[k];
-    auto c = find_channel(spec, {dotted.c_str(), dotted_lower.c_str(), bare_lower.c_str(), bare.c_str()});
+    auto c = find_channel(channels, {base + "." + upper[k], base + "." + lower[k], base + lower[k], base + upper[k]});
     if (!c) return std::nullopt;
-    index[k] = *c;
+    names[k] = *c;
   }
-  return index;
+  return names;
 }
 
-std::vector<Eigen::Vector3f> gather(const std::vector<float>& pixels, int nchannels, std::array<int, 3> c) {
-  std::size_t count = pixels.size() / nchannels;
-  std::vector<Eigen::Vector3f> out(count);
-  for (std::size_t i = 0; i < count; ++i) {
-    const float* p = &pixels[i * nchannels];
-    out[i] = {p[c[0]], p[c[1]], p[c[2]]};
-  }
-  return out;
+std::string string_attribute(const Imf::Header& header, const char* name, const std::string& otherwise) {
+  auto* a = header.findTypedAttribute<Imf::StringAttribute>(name);
+  return a ? a->value() : otherwise;
+}
+
+// Points `channels` of `frame` at the x, y, z of `out` (N·N vectors, row-major), as float whatever the
+// file stores: OpenEXR converts half to float as it reads.
+void add_slices(Imf::FrameBuffer& frame, const std::array<std::string, 3>& channels, std::vector<Eigen::Vector3f>& out,
+                const Imath::Box2i& window, int N) {
+  out.resize(static_cast<std::size_t>(N) * N);
+  const std::size_t x_stride = sizeof(Eigen::Vector3f), y_stride = x_stride * N;
+  // OpenEXR addresses pixel (x, y) of the data window at base + x·x_stride + y·y_stride.
+  auto* origin = reinterpret_cast<char*>(out.data()) -
+                 static_cast<std::ptrdiff_t>(window.min.x) * static_cast<std::ptrdiff_t>(x_stride) -
+                 static_cast<std::ptrdiff_t>(window.min.y) * static_cast<std::ptrdiff_t>(y_stride);
+  for (int k = 0; k < 3; ++k)
+    frame.insert(channels[k], Imf::Slice(Imf::FLOAT, origin + k * sizeof(float), x_stride, y_stride));
 }
 
 } // namespace
@@ -64,46 +86,57 @@ GeometryImage read_geometry_image(const std::string& path) {
   if (!std::filesystem::exists(path, ec)) throw Error(path, "no such file");
   if (std::filesystem::is_directory(path, ec)) throw Error(path, "is a folder");
   if (std::filesystem::file_size(path, ec) == 0) throw Error(path, "empty file");
-
-  auto in = OIIO::ImageInput::open(path);
-  if (!in) {
-    std::string why = OIIO::geterror();
-    throw Error(path, "not a readable image" + (why.empty() ? std::string() : " (" + why + ")"));
+  {
+    char magic[8] = {};
+    std::ifstream in(path, std::ios::binary);
+    in.read(magic, sizeof magic);
+    std::string_view first(magic, static_cast<std::size_t>(in.gcount()));
+    if (first.substr(0, 4) != std::string_view("\x76\x2f\x31\x01", 4))
+      throw Error(path, "not an OpenEXR file" + file_kind(first));
   }
-  if (std::string(in->format_name()) != "openexr")
-    throw Error(path, std::string("not an OpenEXR file (it is ") + in->format_name() + ")");
-  const OIIO::ImageSpec& spec = in->spec();
-  if (spec.width <= 0 || spec.height <= 0)
-    throw Error(path, std::to_string(spec.width) + "×" + std::to_string(spec.height) + " image");
-  if (spec.width != spec.height)
-    throw Error(path, "not square (" + std::to_string(spec.width) + "×" + std::to_string(spec.height) +
-                          "): a geometry image is N×N");
-  if (spec.width > max_size) throw Error(path, "absurd size " + std::to_string(spec.width));
-  if (spec.width < 3 || spec.width % 2 == 0)
-    throw Error(path, "size " + std::to_string(spec.width) + ": the octahedral layout needs an odd N ≥ 3");
-  std::string layout = spec.get_string_attribute("gv:layout", "octahedral");
-  if (layout != "octahedral") throw Error(path, "layout \"" + layout + "\", not octahedral");
-  auto p = find_vector(spec, "P");
-  if (!p) throw Error(path, "no position channels (P.X P.Y P.Z)");
+  try {
+    Imf::InputFile file(path.c_str());
+    const Imf::Header& header = file.header();
+    const Imath::Box2i window = header.dataWindow();
+    long width = long(window.max.x) - window.min.x + 1, height = long(window.max.y) - window.min.y + 1;
+    if (width <= 0 || height <= 0) throw Error(path, std::to_string(width) + "×" + std::to_string(height) + " image");
+    if (width != height)
+      throw Error(path, "not square (" + std::to_string(width) + "×" + std::to_string(height) +
+                            "): a geometry image is N×N");
+    if (width > max_size) throw Error(path, "absurd size " + std::to_string(width));
+    if (width < 3 || width % 2 == 0)
+      throw Error(path, "size " + std::to_string(width) + ": the octahedral layout needs an odd N ≥ 3");
+    std::string layout = string_attribute(header, "gv:layout", "octahedral");
+    if (layout != "octahedral") throw Error(path, "layout \"" + layout + "\", not octahedral");
+    const Imf::ChannelList& channels = header.channels();
+    auto p = find_vector(channels, "P");
+    if (!p) throw Error(path, "no position channels (P.X P.Y P.Z)");
 
-  GeometryImage image;
-  image.size = spec.width;
-  image.units = spec.get_string_attribute("gv:units", "m");
-  std::vector<float> pixels(static_cast<std::size_t>(spec.width) * spec.height * spec.nchannels);
-  if (!in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, pixels.data())) {
-    std::string why = in->geterror();
-    throw Error(path, "cannot read the pixels (truncated or damaged?)" +
-                          (why.empty() ? std::string() : ": " + why.substr(0, why.find('\n'))));
+    GeometryImage image;
+    image.size = static_cast<int>(width);
+    image.units = string_attribute(header, "gv:units", "m");
+    Imf::FrameBuffer frame;
+    add_slices(frame, *p, image.position, window, image.size);
+    if (auto n = find_vector(channels, "N")) add_slices(frame, *n, image.normal, window, image.size);
+    auto r = find_channel(channels, {"R", "r"}), g = find_channel(channels, {"G", "g"}),
+         b = find_channel(channels, {"B", "b"});
+    if (r && g && b) add_slices(frame, {*r, *g, *b}, image.colour, window, image.size);
+    file.setFrameBuffer(frame);
+    try {
+      file.readPixels(window.min.y, window.max.y);
+    } catch (const std::exception& e) {
+      throw Error(path, "cannot read the pixels (truncated or damaged?): " + first_line(e));
+    }
+    for (std::size_t i = 0; i < image.position.size(); ++i)
+      if (!image.position[i].allFinite())
+        throw Error(path, "position at row " + std::to_string(i / image.size) + ", column " +
+                              std::to_string(i % image.size) + " is not finite");
+    return image;
+  } catch (const Error&) {
+    throw;
+  } catch (const std::exception& e) {
+    throw Error(path, "not a readable OpenEXR file (" + first_line(e) + ")");
   }
-  image.position = gather(pixels, spec.nchannels, *p);
-  for (std::size_t i = 0; i < image.position.size(); ++i)
-    if (!image.position[i].allFinite())
-      throw Error(path, "position at row " + std::to_string(i / image.size) + ", column " +
-                            std::to_string(i % image.size) + " is not finite");
-  if (auto n = find_vector(spec, "N")) image.normal = gather(pixels, spec.nchannels, *n);
-  auto r = find_channel(spec, {"R", "r"}), g = find_channel(spec, {"G", "g"}), b = find_channel(spec, {"B", "b"});
-  if (r && g && b) image.colour = gather(pixels, spec.nchannels, {*r, *g, *b});
-  return image;
 }
 
 void write_geometry_image(const GeometryImage& image, const std::string& path) {
@@ -115,47 +148,44 @@ void write_geometry_image(const GeometryImage& image, const std::string& path) {
   if (has_normal && image.normal.size() != count) throw Error(path, "normal count does not match the size");
   if (has_colour && image.colour.size() != count) throw Error(path, "colour count does not match the size");
 
-  std::vector<std::string> names{"P.X", "P.Y", "P.Z"};
-  std::vector<OIIO::TypeDesc> formats(3, OIIO::TypeDesc::FLOAT);
-  if (has_normal) {
-    names.insert(names.end(), {"N.X", "N.Y", "N.Z"});
-    formats.insert(formats.end(), 3, OIIO::TypeDesc::HALF);
-  }
-  if (has_colour) {
-    names.insert(names.end(), {"R", "G", "B"});
-    formats.insert(formats.end(), 3, OIIO::TypeDesc::HALF);
-  }
-  int nchannels = static_cast<int>(names.size());
-  OIIO::ImageSpec spec(N, N, nchannels, OIIO::TypeDesc::FLOAT);
-  spec.channelnames = names;
-  spec.channelformats = formats;
-  spec.attribute("compression", "zip");
-  spec.attribute("gv:size", N);
-  spec.attribute("gv:level", image.level());
-  spec.attribute("gv:units", image.units);
-  spec.attribute("gv:layout", "octahedral");
-  spec.attribute("Software", provenance());
-  // OpenImageIO stamps the current time as the EXR's capDate unless one is given: an empty one keeps
-  // the bytes the same from one run to the next.
-  spec.attribute("DateTime", "");
+  Imf::Header header(N, N);
+  header.compression() = Imf::ZIP_COMPRESSION;
+  header.insert("gv:size", Imf::IntAttribute(N));
+  header.insert("gv:level", Imf::IntAttribute(image.level()));
+  header.insert("gv:units", Imf::StringAttribute(image.units));
+  header.insert("gv:layout", Imf::StringAttribute("octahedral"));
+  header.insert("Software", Imf::StringAttribute(provenance()));
 
-  std::vector<float> pixels(count * nchannels);
-  for (std::size_t i = 0; i < count; ++i) {
-    float* p = &pixels[i * nchannels];
-    for (int k = 0; k < 3; ++k) p[k] = image.position[i][k];
-    int at = 3;
-    if (has_normal)
-      for (int k = 0; k < 3; ++k) p[at++] = image.normal[i][k];
-    if (has_colour)
-      for (int k = 0; k < 3; ++k) p[at++] = image.colour[i][k];
+  // Positions in float32 straight from the image; normals and colours converted to half beforehand.
+  Imf::FrameBuffer frame;
+  const std::size_t vec3 = sizeof(Eigen::Vector3f);
+  auto* position = reinterpret_cast<const char*>(image.position.data());
+  const char* axes[] = {"P.X", "P.Y", "P.Z"};
+  for (int k = 0; k < 3; ++k) {
+    header.channels().insert(axes[k], Imf::Channel(Imf::FLOAT));
+    frame.insert(axes[k], Imf::Slice(Imf::FLOAT, const_cast<char*>(position) + k * sizeof(float), vec3, vec3 * N));
   }
+  std::vector<std::array<Imath::half, 6>> halves(has_normal || has_colour ? count : 0);
+  auto add_half = [&](const std::vector<Eigen::Vector3f>& values, int at, std::array<const char*, 3> names) {
+    for (std::size_t i = 0; i < count; ++i)
+      for (int k = 0; k < 3; ++k) halves[i][at + k] = Imath::half(values[i][k]);
+    for (int k = 0; k < 3; ++k) {
+      header.channels().insert(names[k], Imf::Channel(Imf::HALF));
+      frame.insert(names[k], Imf::Slice(Imf::HALF, reinterpret_cast<char*>(&halves[0][at + k]),
+                                        sizeof(halves[0]), sizeof(halves[0]) * N));
+    }
+  };
+  if (has_normal) add_half(image.normal, 0, {"N.X", "N.Y", "N.Z"});
+  if (has_colour) add_half(image.colour, 3, {"R", "G", "B"});
 
   AtomicOutput output(path);
-  auto out = OIIO::ImageOutput::create(output.temp_path().string());
-  if (!out) throw Error(path, "cannot write OpenEXR: " + OIIO::geterror());
-  if (!out->open(output.temp_path().string(), spec) ||
-      !out->write_image(OIIO::TypeDesc::FLOAT, pixels.data()) || !out->close())
-    throw Error(path, "cannot write: " + out->geterror());
+  try {
+    Imf::OutputFile file(output.temp_path().c_str(), header);
+    file.setFrameBuffer(frame);
+    file.writePixels(N);
+  } catch (const std::exception& e) {
+    throw Error(path, "cannot write: " + first_line(e));
+  }
   output.commit();
 }
 

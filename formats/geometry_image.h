@@ -1,5 +1,5 @@
 #pragma once
-// Geometry images on disk: OpenEXR through OpenImageIO, square N×N in the octahedral layout
+// Geometry images on disk: OpenEXR (the library itself, a handful of small shared libraries), square N×N in the octahedral layout
 // (libshared/octahedral.h). Channels: P.X P.Y P.Z float32 (world units, metres), N.X N.Y N.Z half,
 // R G B half (linear, 0..1). Header attributes: gv:size, gv:level (subdivision level, log2(N−1), or −1
 // for 255), gv:units, gv:layout = "octahedral", Software = provenance. Readers accept P.x / Px spellings.

@@ -5,6 +5,7 @@
 // present and report one reason; OpenMesh still decides which face lists it can hold.
 #include "formats/mesh.h"
 
+#include "formats/file_kind.h"
 #include "libshared/atomic_output.h"
 #include "libshared/cli.h"
 #include "libshared/error.h"
@@ -49,16 +50,6 @@ std::string read_file(const std::string& path) {
   }
   if (data.empty()) throw Error(path, "empty file");
   return data;
-}
-
-// What another format's first bytes say, for a message better than "not a PLY file".
-std::string sniff(const std::string& data) {
-  if (data.rfind("\x89PNG", 0) == 0) return " (it is a PNG image)";
-  if (data.rfind("\x76\x2f\x31\x01", 0) == 0) return " (it is an OpenEXR image)";
-  if (data.rfind("RIFF", 0) == 0) return " (it is a RIFF/AVI file)";
-  if (data.rfind("\x20\x42\x44\x56", 0) == 0) return " (it is an OpenVDB volume)";
-  if (data.rfind("%YAML", 0) == 0) return " (it is a YAML file)";
-  return "";
 }
 
 enum class Type { Int8, UInt8, Int16, UInt16, Int32, UInt32, Float32, Float64 };
@@ -119,7 +110,7 @@ struct Header {
 
 Header parse_header(const std::string& path, const std::string& data) {
   if (data.rfind("ply\n", 0) != 0 && data.rfind("ply\r\n", 0) != 0)
-    throw Error(path, "not a PLY file" + sniff(data));
+    throw Error(path, "not a PLY file" + file_kind(data));
   Header header;
   std::size_t pos = 0;
   int line_number = 0;
@@ -398,7 +389,7 @@ double text_number(const std::string& path, std::istringstream& words, const std
 
 // OBJ: `v x y z`, `vn`, and `f a a/b a/b/c a//c ...` with 1-based or negative indices; the rest is skipped.
 RawMesh read_obj(const std::string& path, const std::string& data) {
-  if (data.find('\0') != std::string::npos) throw Error(path, "not an OBJ file" + sniff(data));
+  if (data.find('\0') != std::string::npos) throw Error(path, "not an OBJ file" + file_kind(data));
   RawMesh mesh;
   std::vector<OpenMesh::Vec3d> corner_normals;
   std::istringstream lines(data);
@@ -427,7 +418,7 @@ RawMesh read_obj(const std::string& path, const std::string& data) {
       add_polygon(path, mesh, mesh.faces.size(), ids);
     }
   }
-  if (mesh.points.empty()) throw Error(path, "not an OBJ file (no vertices)" + sniff(data));
+  if (mesh.points.empty()) throw Error(path, "not an OBJ file (no vertices)" + file_kind(data));
   if (corner_normals.size() == mesh.points.size()) mesh.normals = corner_normals;
   check_vertices(path, mesh);
   return mesh;
@@ -438,7 +429,7 @@ RawMesh read_off(const std::string& path, const std::string& data) {
   std::istringstream words(data);
   std::string magic;
   words >> magic;
-  if (magic != "OFF") throw Error(path, "not an OFF file (no OFF header)" + sniff(data));
+  if (magic != "OFF") throw Error(path, "not an OFF file (no OFF header)" + file_kind(data));
   double v = text_number(path, words, "OFF counts"), f = text_number(path, words, "OFF counts");
   text_number(path, words, "OFF counts");
   if (v < 0 || f < 0 || v != std::floor(v) || f != std::floor(f) || v + f > static_cast<double>(data.size()))

@@ -1,5 +1,6 @@
 #include "formats/volume.h"
 
+#include "formats/file_kind.h"
 #include "libshared/atomic_output.h"
 #include "libshared/cli.h"
 #include "libshared/error.h"
@@ -94,10 +95,7 @@ void check_file(const std::string& path) {
   char magic[8] = {};
   in.read(magic, sizeof magic);
   if (!in || std::memcmp(magic, "\x20\x42\x44\x56\0\0\0\0", 8) != 0) {
-    std::string kind = std::memcmp(magic, "ply", 3) == 0       ? " (it is a PLY file)"
-                       : std::memcmp(magic, "\x89PNG", 4) == 0 ? " (it is a PNG image)"
-                                                               : "";
-    throw Error(path, "not an OpenVDB file" + kind);
+    throw Error(path, "not an OpenVDB file" + file_kind(std::string_view(magic, in.gcount())));
   }
   if (size < kUuidOffset + kUuidLength) throw Error(path, "truncated: the OpenVDB header is incomplete");
   check_layout(path, in, size);

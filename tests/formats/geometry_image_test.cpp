@@ -3,10 +3,15 @@
 #include "libshared/error.h"
 #include "libshared/octahedral.h"
 
-#include <OpenImageIO/imageio.h>
-#include <gtest/gtest.h>
-
 #include <Imath/half.h>
+#include <OpenEXR/ImfChannelList.h>
+#include <OpenEXR/ImfFrameBuffer.h>
+#include <OpenEXR/ImfHeader.h>
+#include <OpenEXR/ImfInputFile.h>
+#include <OpenEXR/ImfIntAttribute.h>
+#include <OpenEXR/ImfOutputFile.h>
+#include <OpenEXR/ImfStringAttribute.h>
+#include <gtest/gtest.h>
 
 #include <chrono>
 #include <filesystem>
@@ -49,14 +54,19 @@ std::string read_bytes(const std::string& path) {
   return {std::istreambuf_iterator<char>(in), {}};
 }
 
-// Writes an EXR with the given channel names through OpenImageIO, bypassing gv's writer.
+// Writes a w×h float EXR with the given channel names, every sample `value`, bypassing gv's writer.
 void write_raw(const std::string& path, int w, int h, const std::vector<std::string>& names, float value) {
-  OIIO::ImageSpec spec(w, h, static_cast<int>(names.size()), OIIO::TypeDesc::FLOAT);
-  spec.channelnames = names;
-  std::vector<float> pixels(static_cast<std::size_t>(w) * h * names.size(), value);
-  auto out = OIIO::ImageOutput::create(path);
-  ASSERT_TRUE(out && out->open(path, spec) && out->write_image(OIIO::TypeDesc::FLOAT, pixels.data()) &&
-              out->close());
+  Imf::Header header(w, h);
+  Imf::FrameBuffer frame;
+  std::vector<float> pixels(static_cast<std::size_t>(w) * h, value);
+  for (const auto& name : names) {
+    header.channels().insert(name, Imf::Channel(Imf::FLOAT));
+    frame.insert(name, Imf::Slice(Imf::FLOAT, reinterpret_cast<char*>(pixels.data()), sizeof(float),
+                                  sizeof(float) * w));
+  }
+  Imf::OutputFile out(path.c_str(), header);
+  out.setFrameBuffer(frame);
+  out.writePixels(h);
 }
 
 std::string error_of(const std::string& path) {
@@ -91,19 +101,20 @@ TEST_F(GeometryImageFile, RoundTrip) {
 
 TEST_F(GeometryImageFile, HeaderAndChannelFormats) {
   gv::write_geometry_image(ellipsoid(33), at("a.exr"));
-  auto in = OIIO::ImageInput::open(at("a.exr"));
-  ASSERT_TRUE(in);
-  const auto& spec = in->spec();
-  EXPECT_EQ(spec.get_int_attribute("gv:size"), 33);
-  EXPECT_EQ(spec.get_int_attribute("gv:level"), 5);
-  EXPECT_EQ(spec.get_string_attribute("gv:units"), "m");
-  EXPECT_EQ(spec.get_string_attribute("gv:layout"), "octahedral");
-  EXPECT_FALSE(spec.get_string_attribute("Software").empty());
-  for (int c = 0; c < spec.nchannels; ++c) {
-    bool position = spec.channelnames[c].rfind("P.", 0) == 0;
-    EXPECT_EQ(spec.channelformat(c), position ? OIIO::TypeDesc::FLOAT : OIIO::TypeDesc::HALF)
-        << spec.channelnames[c];
+  Imf::InputFile in(at("a.exr").c_str());
+  const Imf::Header& header = in.header();
+  EXPECT_EQ(header.typedAttribute<Imf::IntAttribute>("gv:size").value(), 33);
+  EXPECT_EQ(header.typedAttribute<Imf::IntAttribute>("gv:level").value(), 5);
+  EXPECT_EQ(header.typedAttribute<Imf::StringAttribute>("gv:units").value(), "m");
+  EXPECT_EQ(header.typedAttribute<Imf::StringAttribute>("gv:layout").value(), "octahedral");
+  EXPECT_FALSE(header.typedAttribute<Imf::StringAttribute>("Software").value().empty());
+  EXPECT_EQ(header.compression(), Imf::ZIP_COMPRESSION);
+  int channels = 0;
+  for (auto c = header.channels().begin(); c != header.channels().end(); ++c, ++channels) {
+    bool position = std::string(c.name()).rfind("P.", 0) == 0;
+    EXPECT_EQ(c.channel().type, position ? Imf::FLOAT : Imf::HALF) << c.name();
   }
+  EXPECT_EQ(channels, 9);
 }
 
 TEST_F(GeometryImageFile, ByteStable) {
@@ -150,8 +161,8 @@ TEST_F(GeometryImageFile, BadFiles) {
 
   std::ofstream(at("text.exr")) << "not an image at all\n";
   EXPECT_NE(error_of(at("text.exr")), "");
-  write_raw(at("image.png"), 5, 5, {"R", "G", "B"}, 0.5f);
-  EXPECT_EQ(error_of(at("image.png")).rfind("not an OpenEXR file", 0), 0u);
+  std::ofstream(at("image.exr"), std::ios::binary) << "\x89PNG\r\n\x1a\n and the rest of a PNG";
+  EXPECT_EQ(error_of(at("image.exr")), "not an OpenEXR file (it is a PNG image)");
 
   write_raw(at("wide.exr"), 7, 5, {"P.X", "P.Y", "P.Z"}, 0.f);
   EXPECT_EQ(error_of(at("wide.exr")).rfind("not square", 0), 0u);

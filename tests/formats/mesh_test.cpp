@@ -253,5 +253,5 @@ TEST(Mesh, ReadsObjAndOffExactly) {
   write_bytes(dir / "huge.off", "OFF\n4000000000 2 0\n");
   EXPECT_NE(error_of(dir / "huge.off").find("do not fit the file"), std::string::npos);
   write_bytes(dir / "ply.off", "ply\n");
-  EXPECT_EQ(error_of(dir / "ply.off"), "not an OFF file (no OFF header)");
+  EXPECT_EQ(error_of(dir / "ply.off"), "not an OFF file (no OFF header) (it is a PLY file)");
 }
