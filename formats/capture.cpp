@@ -12,11 +12,14 @@ extern "C" {
 #include <libswscale/swscale.h>
 }
 
+#include <dlfcn.h>
+
 #include <algorithm>
 #include <cstdint>
 #include <map>
 #include <memory>
 #include <mutex>
+#include <type_traits>
 
 namespace fs = std::filesystem;
 
@@ -32,9 +35,86 @@ void check_size(const cv::Mat& image, const Camera& camera, const fs::path& path
 
 const char* const video_extensions[] = {".avi", ".mkv", ".mp4"};
 
-std::string av_reason(int code) {
+// libav, loaded when a capture first opens a video: a capture of PNG frames, the usual case, then starts
+// without mapping libav and the hundred libraries it pulls in, a tenth of a second of CPU per process.
+struct Libav {
+  decltype(&::av_strerror) av_strerror;
+  decltype(&::av_log_set_level) av_log_set_level;
+  decltype(&::av_frame_alloc) av_frame_alloc;
+  decltype(&::av_frame_free) av_frame_free;
+  decltype(&::av_frame_unref) av_frame_unref;
+  decltype(&::av_packet_alloc) av_packet_alloc;
+  decltype(&::av_packet_free) av_packet_free;
+  decltype(&::av_packet_unref) av_packet_unref;
+  decltype(&::avcodec_alloc_context3) avcodec_alloc_context3;
+  decltype(&::avcodec_free_context) avcodec_free_context;
+  decltype(&::avcodec_parameters_to_context) avcodec_parameters_to_context;
+  decltype(&::avcodec_open2) avcodec_open2;
+  decltype(&::avcodec_send_packet) avcodec_send_packet;
+  decltype(&::avcodec_receive_frame) avcodec_receive_frame;
+  decltype(&::avformat_open_input) avformat_open_input;
+  decltype(&::avformat_close_input) avformat_close_input;
+  decltype(&::avformat_find_stream_info) avformat_find_stream_info;
+  decltype(&::av_find_best_stream) av_find_best_stream;
+  decltype(&::av_read_frame) av_read_frame;
+  decltype(&::sws_getCachedContext) sws_getCachedContext;
+  decltype(&::sws_scale) sws_scale;
+  decltype(&::sws_freeContext) sws_freeContext;
+};
+
+#define GV_SONAME(library, major) "lib" #library ".so." AV_STRINGIFY(major)
+
+// Throws Error(path, reason) when libav cannot be loaded; the libraries stay loaded.
+const Libav& libav(const fs::path& path) {
+  static const Libav loaded = [&] {
+    auto open = [&](const char* soname) {
+      void* library = dlopen(soname, RTLD_NOW | RTLD_LOCAL);
+      if (!library) throw Error(path.string(), std::string("cannot decode videos: ") + dlerror());
+      return library;
+    };
+    void* util = open(GV_SONAME(avutil, LIBAVUTIL_VERSION_MAJOR));
+    void* codec = open(GV_SONAME(avcodec, LIBAVCODEC_VERSION_MAJOR));
+    void* format = open(GV_SONAME(avformat, LIBAVFORMAT_VERSION_MAJOR));
+    void* scale = open(GV_SONAME(swscale, LIBSWSCALE_VERSION_MAJOR));
+    Libav l;
+    auto bind = [&](void* library, const char* name, auto& function) {
+      function = reinterpret_cast<std::remove_reference_t<decltype(function)>>(dlsym(library, name));
+      if (!function) throw Error(path.string(), std::string("cannot decode videos: no ") + name + " in libav");
+    };
+    bind(util, "av_strerror", l.av_strerror);
+    bind(util, "av_log_set_level", l.av_log_set_level);
+    bind(util, "av_frame_alloc", l.av_frame_alloc);
+    bind(util, "av_frame_free", l.av_frame_free);
+    bind(util, "av_frame_unref", l.av_frame_unref);
+    bind(codec, "av_packet_alloc", l.av_packet_alloc);
+    bind(codec, "av_packet_free", l.av_packet_free);
+    bind(codec, "av_packet_unref", l.av_packet_unref);
+    bind(codec, "avcodec_alloc_context3", l.avcodec_alloc_context3);
+    bind(codec, "avcodec_free_context", l.avcodec_free_context);
+    bind(codec, "avcodec_parameters_to_context", l.avcodec_parameters_to_context);
+    bind(codec, "avcodec_open2", l.avcodec_open2);
+    bind(codec, "avcodec_send_packet", l.avcodec_send_packet);
+    bind(codec, "avcodec_receive_frame", l.avcodec_receive_frame);
+    bind(format, "avformat_open_input", l.avformat_open_input);
+    bind(format, "avformat_close_input", l.avformat_close_input);
+    bind(format, "avformat_find_stream_info", l.avformat_find_stream_info);
+    bind(format, "av_find_best_stream", l.av_find_best_stream);
+    bind(format, "av_read_frame", l.av_read_frame);
+    bind(scale, "sws_getCachedContext", l.sws_getCachedContext);
+    bind(scale, "sws_scale", l.sws_scale);
+    bind(scale, "sws_freeContext", l.sws_freeContext);
+    // libav reports problems on stderr by itself; a gv tool says what is wrong in one line.
+    l.av_log_set_level(AV_LOG_QUIET);
+    return l;
+  }();
+  return loaded;
+}
+
+#undef GV_SONAME
+
+std::string av_reason(const Libav& av, int code) {
   char text[AV_ERROR_MAX_STRING_SIZE] = {};
-  av_strerror(code, text, sizeof text);
+  av.av_strerror(code, text, sizeof text);
   return text;
 }
 
@@ -42,7 +122,7 @@ std::string av_reason(int code) {
 // reopens the file, which is what a per-frame tool reading one frame pays anyway.
 class VideoReader {
 public:
-  explicit VideoReader(fs::path path) : path_(std::move(path)) {
+  explicit VideoReader(fs::path path) : av_(libav(path)), path_(std::move(path)) {
     try {
       open();
     } catch (...) {
@@ -60,9 +140,9 @@ public:
     // Containers such as Matroska do not store the count: count the stream's packets.
     reopen();
     int count = 0;
-    while (av_read_frame(format_, packet_) >= 0) {
+    while (av_.av_read_frame(format_, packet_) >= 0) {
       if (packet_->stream_index == stream_) ++count;
-      av_packet_unref(packet_);
+      av_.av_packet_unref(packet_);
     }
     reopen();
     return count;
@@ -82,30 +162,30 @@ private:
   [[noreturn]] void fail(const std::string& reason) const { throw Error(path_.string(), reason); }
 
   void open() {
-    if (int e = avformat_open_input(&format_, path_.c_str(), nullptr, nullptr); e < 0)
-      fail("cannot open video: " + av_reason(e));
-    if (int e = avformat_find_stream_info(format_, nullptr); e < 0) fail("corrupt video: " + av_reason(e));
+    if (int e = av_.avformat_open_input(&format_, path_.c_str(), nullptr, nullptr); e < 0)
+      fail("cannot open video: " + av_reason(av_, e));
+    if (int e = av_.avformat_find_stream_info(format_, nullptr); e < 0) fail("corrupt video: " + av_reason(av_, e));
     const AVCodec* codec = nullptr;
-    stream_ = av_find_best_stream(format_, AVMEDIA_TYPE_VIDEO, -1, -1, &codec, 0);
+    stream_ = av_.av_find_best_stream(format_, AVMEDIA_TYPE_VIDEO, -1, -1, &codec, 0);
     if (stream_ < 0 || !codec) fail("no video stream that libav can decode");
-    codec_ = avcodec_alloc_context3(codec);
-    packet_ = av_packet_alloc();
-    decoded_ = av_frame_alloc();
+    codec_ = av_.avcodec_alloc_context3(codec);
+    packet_ = av_.av_packet_alloc();
+    decoded_ = av_.av_frame_alloc();
     if (!codec_ || !packet_ || !decoded_) fail("out of memory");
-    avcodec_parameters_to_context(codec_, format_->streams[stream_]->codecpar);
+    av_.avcodec_parameters_to_context(codec_, format_->streams[stream_]->codecpar);
     codec_->thread_count = 1; // frame threading would make the decoder's output order depend on timing
-    if (int e = avcodec_open2(codec_, codec, nullptr); e < 0) fail("cannot decode video: " + av_reason(e));
+    if (int e = av_.avcodec_open2(codec_, codec, nullptr); e < 0) fail("cannot decode video: " + av_reason(av_, e));
     next_ = 0;
     at_end_ = false;
   }
 
   void close() {
-    sws_freeContext(scale_);
+    av_.sws_freeContext(scale_);
     scale_ = nullptr;
-    av_frame_free(&decoded_);
-    av_packet_free(&packet_);
-    avcodec_free_context(&codec_);
-    avformat_close_input(&format_);
+    av_.av_frame_free(&decoded_);
+    av_.av_packet_free(&packet_);
+    av_.avcodec_free_context(&codec_);
+    av_.avformat_close_input(&format_);
   }
 
   void reopen() {
@@ -115,43 +195,44 @@ private:
 
   bool decode_next() {
     for (;;) {
-      const int got = avcodec_receive_frame(codec_, decoded_);
+      const int got = av_.avcodec_receive_frame(codec_, decoded_);
       if (got == 0) {
         convert();
         return true;
       }
       if (got == AVERROR_EOF) return false;
-      if (got != AVERROR(EAGAIN)) fail("corrupt video: " + av_reason(got));
+      if (got != AVERROR(EAGAIN)) fail("corrupt video: " + av_reason(av_, got));
       if (at_end_) return false;
-      const int read = av_read_frame(format_, packet_);
+      const int read = av_.av_read_frame(format_, packet_);
       if (read == AVERROR_EOF) {
         at_end_ = true;
-        avcodec_send_packet(codec_, nullptr);
+        av_.avcodec_send_packet(codec_, nullptr);
         continue;
       }
-      if (read < 0) fail("corrupt video: " + av_reason(read));
+      if (read < 0) fail("corrupt video: " + av_reason(av_, read));
       if (packet_->stream_index == stream_) {
-        const int sent = avcodec_send_packet(codec_, packet_);
-        av_packet_unref(packet_);
-        if (sent < 0 && sent != AVERROR(EAGAIN)) fail("corrupt video: " + av_reason(sent));
+        const int sent = av_.avcodec_send_packet(codec_, packet_);
+        av_.av_packet_unref(packet_);
+        if (sent < 0 && sent != AVERROR(EAGAIN)) fail("corrupt video: " + av_reason(av_, sent));
       } else {
-        av_packet_unref(packet_);
+        av_.av_packet_unref(packet_);
       }
     }
   }
 
   void convert() {
     const int w = decoded_->width, h = decoded_->height;
-    scale_ = sws_getCachedContext(scale_, w, h, AVPixelFormat(decoded_->format), w, h, AV_PIX_FMT_BGR24,
+    scale_ = av_.sws_getCachedContext(scale_, w, h, AVPixelFormat(decoded_->format), w, h, AV_PIX_FMT_BGR24,
                                   SWS_BICUBIC | SWS_ACCURATE_RND | SWS_BITEXACT, nullptr, nullptr, nullptr);
     if (!scale_) fail("cannot convert the video's pixel format");
     last_.create(h, w, CV_8UC3);
     uint8_t* planes[4] = {last_.data, nullptr, nullptr, nullptr};
     int strides[4] = {int(last_.step[0]), 0, 0, 0};
-    sws_scale(scale_, decoded_->data, decoded_->linesize, 0, h, planes, strides);
-    av_frame_unref(decoded_);
+    av_.sws_scale(scale_, decoded_->data, decoded_->linesize, 0, h, planes, strides);
+    av_.av_frame_unref(decoded_);
   }
 
+  const Libav& av_;
   fs::path path_;
   AVFormatContext* format_ = nullptr;
   AVCodecContext* codec_ = nullptr;
@@ -177,11 +258,7 @@ struct Capture::Videos {
     std::lock_guard<std::mutex> hold(lock);
     auto& reader = open[path];
     try {
-      if (!reader) {
-        // libav reports problems on stderr by itself; a gv tool says what is wrong in one line.
-        av_log_set_level(AV_LOG_QUIET);
-        reader = std::make_unique<VideoReader>(path);
-      }
+      if (!reader) reader = std::make_unique<VideoReader>(path);
       return fn(*reader);
     } catch (...) {
       open.erase(path);
