@@ -2,6 +2,7 @@
 
 #include "libshared/error.h"
 #include "libshared/parallel_for.h"
+#include "libshared/populated.h"
 
 #include <Eigen/Geometry>
 
@@ -139,12 +140,12 @@ void place(View& view, const VoxelGrid& hull, const Eigen::Vector3i& lo, const E
   view.y1 = std::min(camera.height - 1, static_cast<int>(std::ceil(hi_y)));
   const std::size_t pixels = view.x1 < view.x0 || view.y1 < view.y0 ? 0 :
       static_cast<std::size_t>(view.x1 - view.x0 + 1) * static_cast<std::size_t>(view.y1 - view.y0 + 1);
-  view.item.assign(pixels, -1);
-  view.depth.assign(pixels, std::numeric_limits<float>::infinity());
-  view.dirty.assign(pixels, 1);
-  view.redrawn.resize(pixels);
+  assign_populated(view.item, pixels, std::int32_t{-1});
+  assign_populated(view.depth, pixels, std::numeric_limits<float>::infinity());
+  assign_populated(view.dirty, pixels, static_cast<unsigned char>(1));
+  assign_populated(view.redrawn, pixels, std::size_t{0});
   for (std::size_t i = 0; i < pixels; ++i) view.redrawn[i] = i;
-  view.core.assign(pixels, 0);
+  assign_populated(view.core, pixels, static_cast<unsigned char>(0));
   const cv::Mat& mask = *view.mask;
   auto person = [&](int x, int y) { return x >= 0 && y >= 0 && x < mask.cols && y < mask.rows && mask.at<unsigned char>(y, x) >= 128; };
   for (int y = view.y0; y <= view.y1; ++y)
@@ -180,24 +181,6 @@ bool project_cube(const Camera& camera, const Eigen::Matrix<double, 3, 4>& P, co
   return true;
 }
 
-// Marks the pixels that name a voxel carved since the last drawing (now empty in grid) for redrawing.
-// Returns whether there is any.
-bool mark_carved(View& view, const VoxelGrid& grid) {
-  const int w = view.x1 - view.x0 + 1;
-  for (const std::size_t i : view.redrawn) view.dirty[i] = 0;
-  view.redrawn.clear();
-  std::fill(view.dirty_tile.begin(), view.dirty_tile.end(), 0);
-  for (std::size_t i = 0; i < view.item.size(); ++i) {
-    const std::int32_t v = view.item[i];
-    if (v < 0 || occupied(grid.value[static_cast<std::size_t>(v)])) continue;
-    view.item[i] = -1, view.depth[i] = std::numeric_limits<float>::infinity(), view.dirty[i] = 1;
-    view.redrawn.push_back(i);
-    const int x = static_cast<int>(i % static_cast<std::size_t>(w)), y = static_cast<int>(i / static_cast<std::size_t>(w));
-    view.dirty_tile[static_cast<std::size_t>(y / kTile) * view.tiles_x + x / kTile] = 1;
-  }
-  return !view.redrawn.empty();
-}
-
 // Whether the pixel rectangle [x0, x1] × [y0, y1] of the image (inside the view's rectangle) meets a
 // dirty tile.
 bool meets_dirty(const View& view, int x0, int y0, int x1, int y1) {
@@ -220,6 +203,31 @@ bool footprint(const View& view, const Eigen::Matrix<double, 3, 4>& P, const Eig
   box << std::max(view.x0, static_cast<int>(std::ceil(lo_x))), std::max(view.y0, static_cast<int>(std::ceil(lo_y))),
       std::min(view.x1, static_cast<int>(std::floor(hi_x))), std::min(view.y1, static_cast<int>(std::floor(hi_y)));
   return box[0] <= box[2] && box[1] <= box[3];
+}
+
+// Marks the pixels that name a voxel of `carved` (carved since the last drawing) for redrawing. They lie
+// in the voxels' footprints, where the drawing put them: a look at those few pixels instead of every
+// pixel of the view. Returns whether there is any.
+bool mark_carved(View& view, const VoxelGrid& grid, const std::vector<std::size_t>& carved) {
+  const int w = view.x1 - view.x0 + 1;
+  for (const std::size_t i : view.redrawn) view.dirty[i] = 0;
+  view.redrawn.clear();
+  std::fill(view.dirty_tile.begin(), view.dirty_tile.end(), 0);
+  const Eigen::Matrix<double, 3, 4> P = view.camera->projection();
+  std::array<Eigen::Vector2d, 8> corners;
+  Eigen::Vector4i box;
+  for (const std::size_t v : carved) {
+    if (!footprint(view, P, voxel_centre(grid, v), grid.voxel / 2, corners, box)) continue;
+    for (int y = box[1]; y <= box[3]; ++y)
+      for (int x = box[0]; x <= box[2]; ++x) {
+        const std::size_t i = static_cast<std::size_t>(y - view.y0) * w + (x - view.x0);
+        if (view.item[i] != static_cast<std::int32_t>(v)) continue;
+        view.item[i] = -1, view.depth[i] = std::numeric_limits<float>::infinity(), view.dirty[i] = 1;
+        view.redrawn.push_back(i);
+        view.dirty_tile[static_cast<std::size_t>((y - view.y0) / kTile) * view.tiles_x + (x - view.x0) / kTile] = 1;
+      }
+  }
+  return !view.redrawn.empty();
 }
 
 // Files the voxels that just joined the surface under the tiles their footprints meet, so that a redraw
@@ -443,18 +451,24 @@ PhotoHull photo_hull(const std::vector<Camera>& cameras, const std::vector<cv::M
   });
 
   PhotoHull out;
-  out.grid = hull;
+  out.grid.origin = hull.origin, out.grid.voxel = hull.voxel, out.grid.dims = hull.dims;
+  assign_populated(out.grid.value, hull.value.size(), 0.0f);
+  std::copy(hull.value.begin(), hull.value.end(), out.grid.value.begin());
   if (hull.value.size() > static_cast<std::size_t>(std::numeric_limits<std::int32_t>::max()))
     throw Error("", "the hull has more voxels than an item buffer can name");
   std::vector<Eigen::Vector3d> eyes;
   for (const Camera& camera : cameras) eyes.push_back(camera.centre());
   // Every voxel that has been on the surface has an id, in the order it got there, for its normal and
   // its sums per camera, which the passes update only where they change.
-  std::vector<std::int32_t> id(hull.value.size(), -1);
+  std::vector<std::int32_t> id;
+  assign_populated(id, hull.value.size(), std::int32_t{-1});
   std::vector<Eigen::Vector3d> normal;
   std::vector<std::vector<Gathered>> per_camera(cameras.size());
   std::vector<std::size_t> surface = surface_voxels(out.grid), fresh = surface, renormal = surface;
+  // Each surface voxel's judgement, by id, redone only where its normal or its sums changed (stale).
   std::vector<Consistency> judged;
+  std::vector<unsigned char> stale;
+  std::vector<std::size_t> carved;
   for (;;) {
     for (const std::size_t v : fresh) id[v] = static_cast<std::int32_t>(normal.size()), normal.emplace_back();
     parallel_for(renormal.size(), [&](std::size_t k) {
@@ -464,21 +478,27 @@ PhotoHull photo_hull(const std::vector<Camera>& cameras, const std::vector<cv::M
       per_camera[c].resize(normal.size());
       file(views[c], out.grid, fresh);
       if (out.iterations == 0) redraw(views[c], out.grid, surface);
-      else if (mark_carved(views[c], out.grid)) redraw(views[c], out.grid, near_dirty(views[c], out.grid));
+      else if (mark_carved(views[c], out.grid, carved)) redraw(views[c], out.grid, near_dirty(views[c], out.grid));
       gather(views[c], id, per_camera[c]);
     });
-    judged.assign(surface.size(), {});
+    judged.resize(normal.size()), stale.resize(normal.size());
+    for (const std::size_t v : renormal) stale[static_cast<std::size_t>(id[v])] = 1;
+    for (const View& view : views)
+      for (const std::size_t i : view.redrawn)
+        if (view.item[i] >= 0 && view.core[i]) stale[static_cast<std::size_t>(id[static_cast<std::size_t>(view.item[i])])] = 1;
     parallel_for(surface.size(), [&](std::size_t s) {
-      const std::size_t v = surface[s];
-      judged[s] = consistency(per_camera, eyes, static_cast<std::size_t>(id[v]), voxel_centre(out.grid, v),
-                              normal[static_cast<std::size_t>(id[v])]);
+      const std::size_t v = surface[s], k = static_cast<std::size_t>(id[v]);
+      if (!stale[k]) return;
+      judged[k] = consistency(per_camera, eyes, k, voxel_centre(out.grid, v), normal[k]);
+      stale[k] = 0;
     });
     if (out.iterations == options.max_iterations) break;
     ++out.iterations;
-    std::vector<std::size_t> carved;
-    for (std::size_t s = 0; s < surface.size(); ++s)
-      if (judged[s].views >= options.min_views && judged[s].sigma > options.threshold + options.adaptive * judged[s].within)
-        carved.push_back(surface[s]);
+    carved.clear();
+    for (const std::size_t v : surface) {
+      const Consistency& j = judged[static_cast<std::size_t>(id[v])];
+      if (j.views >= options.min_views && j.sigma > options.threshold + options.adaptive * j.within) carved.push_back(v);
+    }
     if (carved.empty()) {
       out.converged = true;
       break;
@@ -488,11 +508,12 @@ PhotoHull photo_hull(const std::vector<Camera>& cameras, const std::vector<cv::M
     update_surface(out.grid, carved, id, surface, fresh, renormal);
   }
   // The last judgement was of the final surface: its means are the colours.
-  out.colour.assign(out.grid.value.size(), Eigen::Vector3f::Zero());
+  assign_populated(out.colour, out.grid.value.size(), Eigen::Vector3f(Eigen::Vector3f::Zero()));
   out.surface = static_cast<long>(surface.size());
   for (std::size_t s = 0; s < surface.size(); ++s) {
-    out.colour[surface[s]] = judged[s].mean;
-    out.unseen += judged[s].views == 0;
+    const Consistency& j = judged[static_cast<std::size_t>(id[surface[s]])];
+    out.colour[surface[s]] = j.mean;
+    out.unseen += j.views == 0;
   }
   if (out.grid.occupied() == 0) throw Error("", "every voxel was carved: the threshold is too low for these images");
   return out;
