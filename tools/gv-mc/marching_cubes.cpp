@@ -298,12 +298,12 @@ TriangleSoup marching_cubes(const VoxelGrid& grid, float iso) {
           if (x + kChunk > hi) break;
         }
       }
-      std::uint8_t* cases = &layer.cases[row.offset];
-      int* first = &layer.first[row.offset];
+      std::uint8_t* cases = layer.cases.data();
+      int* first = layer.first.data();
       for (long x = row.begin; x < row.end; ++x) {
         const int c = column[x] | column[x + 1] << 1;
-        cases[x] = static_cast<std::uint8_t>(c);
-        first[x] = vertices;
+        cases[row.offset + x] = static_cast<std::uint8_t>(c);
+        first[row.offset + x] = vertices;
         vertices += flat.owned[c];
         triangles += flat.triangles[c];
       }
