@@ -1,9 +1,10 @@
 // remesh_bench: gv-remesh's figures, as rows "name<TAB>value<TAB>unit" on stdout.
 //
-//   remesh_bench accuracy NAME REFERENCE SPHERE.ply SIZE ITERATIONS
+//   remesh_bench accuracy NAME REFERENCE SPHERE.ply SIZE ITERATIONS [fit|sampled]
 //       the geometry image of SPHERE.ply (a mesh with its "sphere" property) at SIZE with ITERATIONS of
-//       Eq. 3 per level, against the REFERENCE mesh with gv-diff's measure (symmetric RMS, PSNR over the
-//       reference's diagonal); the remeshing timed in process (wall and CPU seconds).
+//       Eq. 3 per level, its positions fitted (the default) or sampled, against the REFERENCE mesh with
+//       gv-diff's measure (symmetric RMS, PSNR over the reference's diagonal); the remeshing timed in
+//       process (wall and CPU seconds).
 //   remesh_bench colour NAME CAPTURE MOTION FRAME CAMERA SIZE
 //       a gv-synth capture's true surface of the frame (CAPTURE/truth/MOTION/FRAME.ply) mapped by
 //       gv-sphmap's stage, so that only the colour is judged: the image coloured from every camera but
@@ -11,7 +12,7 @@
 //       and, for scale, the same with CAMERA among the colouring cameras.
 //   remesh_bench speed NAME SPHERE.ply SIZE [CAPTURE MOTION FRAME]
 //       gv-remesh's stage in process, phase by phase as the tool runs it (reading the mesh, the sphere
-//       locator, Eq. 3's relaxation, the resampling, decoding the frame's photographs, the colour from
+//       locator, Eq. 3's relaxation, the resampling, the fit, decoding the frame's photographs, the colour from
 //       the cameras, the EXR write): wall and CPU (user + system, every thread) seconds of each, best of
 //       three runs.
 //   remesh_bench tips SIZE [GRID_STEP]
@@ -23,6 +24,7 @@
 #include "tests/remesh/synth_frame.h"
 #include "tools/gv-diff/diff.h"
 #include "tools/gv-remesh/colour.h"
+#include "tools/gv-remesh/fit.h"
 #include "tools/gv-remesh/remesh.h"
 #include "tools/gv-remesh/view.h"
 
@@ -70,6 +72,10 @@ int accuracy(const std::vector<std::string>& a) {
   gv::remesh::RemeshOptions options;
   options.size = std::stoi(a[3]);
   options.relax_iterations = std::stoi(a[4]);
+  if (a.size() > 5) {
+    if (a[5] != "fit" && a[5] != "sampled") throw std::runtime_error(a[5] + ": not fit or sampled");
+    options.fit = a[5] == "fit";
+  }
   const double cpu = cpu_seconds();
   const auto start = std::chrono::steady_clock::now();
   gv::GeometryImage image = gv::remesh::remesh(spherical, options);
@@ -163,6 +169,7 @@ int speed(const std::vector<std::string>& a) {
     auto locator = phases.time("index", [&] { return std::make_unique<gv::remesh::SphereLocator>(mesh.sphere, mesh.faces); });
     auto direction = phases.time("relax", [&] { return gv::remesh::image_directions(mesh, *locator, options); });
     auto image = phases.time("resample", [&] { return gv::remesh::resample(mesh, *locator, direction, options.size); });
+    phases.time("fit", [&] { if (options.fit) gv::remesh::fit_positions(mesh, direction, image, options.fitting); });
     if (colour) {
       gv::Capture capture(a[3]);
       const int frame = std::stoi(a[5]);
@@ -202,7 +209,7 @@ int tips(const std::vector<std::string>& a) {
 int main(int argc, char** argv) {
   std::vector<std::string> args(argv + 1, argv + argc);
   try {
-    if (args.size() == 6 && args[0] == "accuracy") return accuracy({args.begin() + 1, args.end()});
+    if ((args.size() == 6 || args.size() == 7) && args[0] == "accuracy") return accuracy({args.begin() + 1, args.end()});
     if (args.size() == 7 && args[0] == "colour") return colour({args.begin() + 1, args.end()});
     if ((args.size() == 4 || args.size() == 7) && args[0] == "speed") return speed({args.begin() + 1, args.end()});
     if ((args.size() == 2 || args.size() == 3) && args[0] == "tips") return tips({args.begin() + 1, args.end()});
@@ -210,7 +217,7 @@ int main(int argc, char** argv) {
     std::cerr << "remesh_bench: " << e.what() << "\n";
     return 1;
   }
-  std::cerr << "usage: remesh_bench accuracy NAME REFERENCE SPHERE.ply SIZE ITERATIONS\n"
+  std::cerr << "usage: remesh_bench accuracy NAME REFERENCE SPHERE.ply SIZE ITERATIONS [fit|sampled]\n"
                "       remesh_bench colour NAME CAPTURE MOTION FRAME CAMERA SIZE\n"
                "       remesh_bench speed NAME SPHERE.ply SIZE [CAPTURE MOTION FRAME]\n"
                "       remesh_bench tips SIZE [GRID_STEP]\n";

@@ -30,7 +30,19 @@ and likewise on each side; the four corners) are computed once and hold identica
 Size 255 is the paper's, which fits a 256×256 texture: the 257×257 grid is relaxed, its directions are
 carried onto the 255×255 grid (linear in the 257 grid's triangles), and that grid, an octahedral grid
 itself, is relaxed once more on its own vertices; every pixel then takes its position on the mesh itself,
-not from the 257 image.
+not from the 257 image, and the fit below runs on the 255 grid directly.
+
+The positions are then fitted to the mesh, beyond the paper's sampling. A sampled pixel lies on the
+mesh, so the image's piecewise-linear surface cuts a chord inside every convex bend and misses the detail
+between pixels. The fit samples the mesh densely (its vertices and points spread over its faces by area,
+*--fit-samples* per pixel), locates each sample's sphere point in the image's own triangulation on the
+sphere, and moves the pixels to minimise the squared distance between every sample and the image's
+point at the same place of the sphere, plus a small membrane term (*--fit-lambda*) on the displacement
+from the sampled positions, so that pixels few samples see stay put. It is solved by conjugate
+gradients; mirrored border pixels are one unknown, so the border identities stay exact. Where the solve
+turns an image triangle over (slivers where the map squeezes the surface), its corners are moved back
+towards their sampled positions until none is. Normals and colours stay those of the pixel's point of
+the mesh. *--no-fit* gives the paper's sampled image.
 
 # OPTIONS
 
@@ -61,6 +73,18 @@ not from the 257 image.
 	grid's triangles across the gap and the image's surface leaves the mesh there. On gv-sphmap's maps,
 	which aim at a uniform density already, 0 measures best; on stretch-optimised maps 0.25 to 0.5 do.
 
+*--no-fit*
+	Keep every pixel's position the mesh's point at its direction (the paper's sampling) instead of
+	fitting the positions to the mesh by least squares.
+
+*--fit-lambda* _L_
+	The weight of the fit's membrane term, relative to the mesh's area per pixel; larger keeps the
+	pixels nearer their sampled positions. Default 0.2.
+
+*--fit-samples* _S_
+	The points the fit spreads over the mesh's faces, per pixel, besides the mesh's vertices (every face
+	has at least one). Default 4.
+
 *--capture* _DIR_
 	Colour each pixel from the cameras of this capture tree (*--motion* and *--frame* name the images):
 	the cosine-weighted blend of the cameras that see the pixel, the image's own surface as the occluder.
@@ -77,7 +101,9 @@ not from the 257 image.
 	With *--capture*, leave this camera out of the colouring, so that its image can judge the result.
 
 *-q, --quiet*, *-v, --verbose*, *--threads* _N_, *--stats* _FILE_, *-h, --help*, *--version*
-	As for every gv tool. *--stats* writes the timings (read, index, relax, resample, write) as JSON. The
+	As for every gv tool. *--stats* writes the timings (read, index, relax, resample, fit, write) and
+	the fit's figures (samples, CG iterations, triangles the solve turned over, vertices moved back) as
+	JSON. The
 	output does not depend on *--threads*.
 
 # EXIT STATUS

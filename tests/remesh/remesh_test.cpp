@@ -2,7 +2,9 @@
 // spherical map, the border identities after every step, relaxation without folds, and the merged mesh.
 #include "formats/mesh.h"
 #include "libshared/octahedral.h"
+#include "tools/gv-diff/diff.h"
 #include "tools/gv-remesh/colour_fill.h"
+#include "tools/gv-remesh/fit.h"
 #include "tools/gv-remesh/octahedral_grid.h"
 #include "tools/gv-remesh/relax.h"
 #include "tools/gv-remesh/remesh.h"
@@ -98,12 +100,14 @@ TEST(OctahedralGrid, IsAClosedSphere) {
   }
 }
 
-// Every pixel lies on the mesh where its direction meets it: scaled back to the sphere, the position
-// points along the pixel's direction (no relaxation, so the direction is octahedral_direction).
+// Every sampled pixel lies on the mesh where its direction meets it: scaled back to the sphere, the
+// position points along the pixel's direction (no relaxation, so the direction is octahedral_direction).
 TEST(Remesh, ExactOnAnAnalyticMap) {
   SphericalMesh m = ellipsoid(9);
   for (int N : {3, 9, 33, 255}) {
-    GeometryImage image = remesh(m, {N, 0, 0.5});
+    RemeshOptions sampled{N, 0, 0.5};
+    sampled.fit = false;
+    GeometryImage image = remesh(m, sampled);
     expect_mirrored(image);
     for (int r = 0; r < N; ++r)
       for (int c = 0; c < N; ++c) {
@@ -196,6 +200,57 @@ TEST(Relax, EvensOutTheRegularOctahedron) {
   double before = spread(relax_grid(grid, regular_directions(grid), locator, m.faces, uniform, {0, 0.5}));
   double after = spread(relax_grid(grid, regular_directions(grid), locator, m.faces, uniform, {30, 0.5}));
   EXPECT_LT(after, before);
+}
+
+// A sphere with bumps of a fifth of its radius, the map exact (radial): detail between the pixels of a
+// coarse image and convex bends everywhere.
+SphericalMesh bumpy(int n) {
+  OctahedralGrid grid = octahedral_grid(n);
+  SphericalMesh m;
+  for (int v = 0; v < grid.vertices(); ++v) {
+    int p = grid.pixel[static_cast<std::size_t>(v)];
+    Eigen::Vector3d d = octahedral_direction(p / n, p % n, n);
+    m.sphere.push_back(d);
+    m.position.push_back((1 + 0.2 * std::sin(5 * d.x()) * std::sin(4 * d.y() + 1) * std::cos(3 * d.z())) * d);
+    m.normal.push_back(d);
+  }
+  m.faces = grid.triangles;
+  return m;
+}
+
+Mesh as_mesh(const SphericalMesh& m) {
+  Mesh mesh;
+  for (const auto& x : m.position) mesh.add_vertex(Mesh::Point(x.x(), x.y(), x.z()));
+  for (const auto& t : m.faces) mesh.add_face(Mesh::VertexHandle(t[0]), Mesh::VertexHandle(t[1]), Mesh::VertexHandle(t[2]));
+  return mesh;
+}
+
+// The fit brings the image's surface closer to the mesh than sampling does, at a plain size and at the
+// paper's 255, keeps the border identities and turns no image triangle over. With an image coarser than
+// the mesh (33²) both one-sided distances fall; with a finer one (255²) the sampled surface is already
+// nearer the mesh's planes than the mesh to it (only its chords across the mesh's creases are off), and
+// the fit trades some of that for the other side.
+TEST(Fit, LowersTheDistanceWithoutFlips) {
+  SphericalMesh m = bumpy(65);
+  const Mesh reference = as_mesh(m);
+  for (int N : {33, 255}) {
+    RemeshOptions options{N, 10, 0.5};
+    options.fit = false;
+    GeometryImage sampled = remesh(m, options);
+    options.fit = true;
+    GeometryImage fitted = remesh(m, options);
+    expect_mirrored(fitted);
+    EXPECT_EQ(fitted.normal, sampled.normal);
+    auto before = diff_meshes(reference, geometry_image_mesh(sampled), {}).figures;
+    auto after = diff_meshes(reference, geometry_image_mesh(fitted), {}).figures;
+    std::cout << N << ": rms " << before["rms"] << " -> " << after["rms"] << "\n";
+    EXPECT_LT(after["rms"].get<double>(), 0.8 * before["rms"].get<double>()) << N;
+    if (N == 33) {
+      EXPECT_LT(after["a_to_b"]["rms"].get<double>(), 0.8 * before["a_to_b"]["rms"].get<double>());
+      EXPECT_LT(after["b_to_a"]["rms"].get<double>(), 0.8 * before["b_to_a"]["rms"].get<double>());
+    }
+    EXPECT_EQ(flipped_triangles(sampled, fitted), 0) << N;
+  }
 }
 
 TEST(GeometryImageMesh, MergesTheBorder) {

@@ -15,6 +15,7 @@ struct Options {
   std::string input, output, ply;
   std::string capture, motion, exclude_camera;
   int frame = -1;
+  bool no_fit = false;
   gv::remesh::RemeshOptions remesh;
 };
 
@@ -24,12 +25,14 @@ int run(const Options& o) {
   if (o.output.empty() && o.ply.empty()) throw gv::UsageError("nothing to write: give -o or --ply");
   if (!o.capture.empty() && (o.motion.empty() || o.frame < 0))
     throw gv::UsageError("--capture needs --motion and --frame");
+  gv::remesh::RemeshOptions remesh = o.remesh;
+  remesh.fit = !o.no_fit;
   gv::remesh::SphericalMesh mesh;
   {
     gv::Timer timer("read");
     mesh = gv::remesh::read_spherical_mesh(o.input);
   }
-  gv::GeometryImage image = gv::remesh::remesh(mesh, o.remesh);
+  gv::GeometryImage image = gv::remesh::remesh(mesh, remesh);
   auto& s = gv::stats();
   if (!o.capture.empty()) {
     gv::Timer timer("images");
@@ -71,6 +74,15 @@ int main(int argc, char** argv) {
   app.add_option("--density-power", o.remesh.density_power,
                  "Target density D_0 = (the mesh's density)^P: 1 the paper's, 0 uniform on the sphere")
       ->capture_default_str()->check(CLI::Range(0.0, 1.0));
+  app.add_flag("--no-fit", o.no_fit,
+               "Sample every pixel's position on the mesh (the paper's image) instead of fitting the positions "
+               "to the mesh by least squares");
+  app.add_option("--fit-lambda", o.remesh.fitting.lambda,
+                 "Weight of the fit's membrane term, relative to the mesh's area per pixel")
+      ->capture_default_str()->check(CLI::PositiveNumber);
+  app.add_option("--fit-samples", o.remesh.fitting.samples_per_pixel,
+                 "Points the fit samples on the mesh's faces, per pixel (besides the mesh's vertices)")
+      ->capture_default_str()->check(CLI::Range(0.1, 1000.0));
   app.add_option("--capture", o.capture, "Colour each pixel from this capture tree's cameras");
   app.add_option("--motion", o.motion, "With --capture, the motion");
   app.add_option("--frame", o.frame, "With --capture, the frame")->check(CLI::Range(0, 1000000));

@@ -5,6 +5,7 @@
 #include "libshared/octahedral.h"
 #include "libshared/parallel_for.h"
 #include "libshared/stats.h"
+#include "tools/gv-remesh/fit.h"
 #include "tools/gv-remesh/octahedral_grid.h"
 #include "tools/gv-remesh/relax.h"
 #include "tools/gv-remesh/sphere_locator.h"
@@ -230,7 +231,18 @@ GeometryImage remesh(const SphericalMesh& mesh, const RemeshOptions& options) {
   std::vector<Eigen::Vector3d> direction = image_directions(mesh, locator, options);
   relax_timer.stop();
   Timer timer("resample");
-  return resample(mesh, locator, direction, options.size);
+  GeometryImage image = resample(mesh, locator, direction, options.size);
+  timer.stop();
+  if (options.fit) {
+    Timer fit_timer("fit");
+    FitReport report = fit_positions(mesh, direction, image, options.fitting);
+    auto& s = stats();
+    s["fit_samples"] = report.samples;
+    s["fit_iterations"] = report.iterations;
+    s["fit_flipped"] = report.flipped;
+    s["fit_moved_back"] = report.moved_back;
+  }
+  return image;
 }
 
 Mesh geometry_image_mesh(const GeometryImage& image) {

@@ -4,6 +4,7 @@
 // geometry image (libshared/octahedral.h).
 #include "formats/geometry_image.h"
 #include "libshared/mesh.h"
+#include "tools/gv-remesh/fit.h"
 #include "tools/gv-remesh/sphere_locator.h"
 
 #include <Eigen/Core>
@@ -43,6 +44,10 @@ struct RemeshOptions {
   // the grid's triangles across the gap, and the image's surface leaves the mesh there. Measured on the
   // data meshes (gv-diff's PSNR), 0 is best on gv-sphmap's maps, 0.25–0.5 on stretch-optimised ones.
   double density_power = 0;
+  // The positions fitted to the mesh by least squares (fit.h) rather than sampled: the paper's image is
+  // fit = false.
+  bool fit = true;
+  FitOptions fitting{};
 };
 
 // True for the sizes gv-remesh makes: 2^k + 1 (3 … 4097) and 255.
@@ -59,8 +64,9 @@ GeometryImage resample(const SphericalMesh& mesh, const SphereLocator& locator,
                        const std::vector<Eigen::Vector3d>& direction, int N);
 
 // The geometry image: at each pixel the position, normal and colour (when the mesh has colours)
-// interpolated barycentrically in the mesh triangle that holds the pixel's relaxed direction. Border
-// pixels identified with each other hold the same values.
+// interpolated barycentrically in the mesh triangle that holds the pixel's relaxed direction, the
+// positions then fitted to the mesh when options.fit is set. Border pixels identified with each other
+// hold the same values.
 GeometryImage remesh(const SphericalMesh& mesh, const RemeshOptions& options);
 
 // The image's surface as a closed mesh: one vertex per point of the sphere (mirrored border pixels
