@@ -3,8 +3,11 @@
 #include "formats/voxel_volume.h"
 #include "libshared/cli.h"
 #include "libshared/error.h"
+#include "libshared/parallel_for.h"
 #include "libshared/stats.h"
 #include "tools/gv-photohull/photo_hull.h"
+
+#include <exception>
 
 namespace {
 
@@ -18,14 +21,23 @@ int run(const Options& o) {
   gv::Capture capture(o.capture);
   const gv::Rig& rig = capture.rig();
   gv::VoxelGrid hull;
-  std::vector<cv::Mat> images, masks;
+  std::vector<cv::Mat> images(rig.cameras.size()), masks(rig.cameras.size());
   {
     gv::Timer timer("read");
     hull = gv::grid_from_volume(gv::read_volume(o.hull));
-    for (int c = 0; c < static_cast<int>(rig.cameras.size()); ++c) {
-      images.push_back(capture.image(o.motion, c, o.frame));
-      masks.push_back(capture.mask(o.motion, c, o.frame));
-    }
+    // The images decoded in parallel; of several bad ones, the first camera's is reported, whatever the
+    // timing.
+    std::vector<std::exception_ptr> failed(images.size());
+    gv::parallel_for(images.size(), [&](std::size_t c) {
+      try {
+        images[c] = capture.image(o.motion, static_cast<int>(c), o.frame);
+        masks[c] = capture.mask(o.motion, static_cast<int>(c), o.frame);
+      } catch (...) {
+        failed[c] = std::current_exception();
+      }
+    });
+    for (const auto& e : failed)
+      if (e) std::rethrow_exception(e);
   }
   gv::PhotoHull photo;
   {
