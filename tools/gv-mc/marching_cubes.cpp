@@ -3,8 +3,11 @@
 #include "libshared/parallel_for.h"
 
 #include <algorithm>
+#include <array>
 #include <cstdint>
-#include <memory>
+#include <tuple>
+#include <utility>
+#include <vector>
 
 namespace gv {
 namespace {
@@ -177,7 +180,7 @@ struct Layer {
 // frame's mesh takes a few milliseconds, of which allocating and growing these afresh took about a
 // twelfth, and a sequence of frames meshes grids of about the same size.
 struct Scratch {
-  std::vector<int> row_begin, row_end; // per padded voxel row, as CubeRow's range
+  std::vector<int> row_begin, row_end; // per padded voxel row, as inside_range gives them
   std::vector<float> outside;          // the values of a padding row
   std::vector<Layer> layers;
 };
