@@ -61,6 +61,22 @@ TEST(MarchingCubes, EveryCaseIsClosedAndOriented) {
   }
 }
 
+TEST(MarchingCubes, LongRowsOfEveryDensityAreClosedAndOriented) {
+  // Rows longer than the chunks the comparisons are made in, with a ragged end, at densities from
+  // almost empty to almost full, so that a row's range starts and ends anywhere in a chunk.
+  std::mt19937 rng(11);
+  for (int trial = 0; trial < 20; ++trial) {
+    gv::VoxelGrid g;
+    g.voxel = 1.0;
+    g.dims = Eigen::Vector3i(37, 5, 4);
+    const unsigned density = 1 + trial * 5;
+    for (int i = 0; i < g.dims.prod(); ++i) g.value.push_back(rng() % 100 < density ? 1.0f : 0.0f);
+    gv::TriangleSoup s = gv::marching_cubes(g, 0.5f);
+    expect_closed_and_oriented(s);
+    EXPECT_GT(signed_volume(s), 0);
+  }
+}
+
 TEST(MarchingCubes, SphereIsAccurateGenusZeroAndOutward) {
   const double r = 0.3, h = 0.02;
   // A fractional occupancy like gv-hull's: the surface passes through value 0.5.
