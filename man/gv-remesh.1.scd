@@ -83,7 +83,7 @@ the mesh. *--no-fit* gives the paper's sampled image.
 
 *--fit-samples* _S_
 	The points the fit spreads over the mesh's faces, per pixel, besides the mesh's vertices (every face
-	has at least one). Default 4.
+	has at least one). Default 2.
 
 *--capture* _DIR_
 	Colour each pixel from the cameras of this capture tree (*--motion* and *--frame* name the images):

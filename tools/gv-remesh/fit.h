@@ -25,7 +25,7 @@ struct FitOptions {
   // λ relative to the mesh's area per image vertex: the membrane's weight against the samples'.
   double lambda = 0.2;
   // Face samples per image vertex over the whole mesh (each face has at least one).
-  double samples_per_pixel = 4;
+  double samples_per_pixel = 2;
   int max_iterations = 200;
   double tolerance = 1e-6; // CG's relative residual, of the displacement from P₀
 };
