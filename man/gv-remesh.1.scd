@@ -42,7 +42,10 @@ from the sampled positions, so that pixels few samples see stay put. It is solve
 gradients; mirrored border pixels are one unknown, so the border identities stay exact. Where the solve
 turns an image triangle over (slivers where the map squeezes the surface), its corners are moved back
 towards their sampled positions until none is. Normals and colours stay those of the pixel's point of
-the mesh. *--no-fit* gives the paper's sampled image.
+the mesh. *--no-fit* gives the paper's sampled image. Measured with *gv-diff*(1) (symmetric RMS as PSNR
+over the bounding-box diagonal) on gv-sphmap's maps of a marching-cubes person at 255×255 and the
+closed Stanford bunny at 257×257: 85.3 and 80.8 dB fitted, 82.4 and 77.1 dB sampled, where Hoppe's
+SphereSample images of the same meshes reach 82.5 and 77.2 dB.
 
 # OPTIONS
 
