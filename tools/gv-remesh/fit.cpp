@@ -43,7 +43,7 @@ std::vector<Sample> mesh_samples(const SphericalMesh& m, double target_area) {
   for (std::size_t f = 0; f < F; ++f) {
     area[f] = face_area(m, m.faces[f]);
     for (int v : m.faces[f]) vertex_area[static_cast<std::size_t>(v)] += area[f] / 3;
-    k[f] = std::clamp(static_cast<int>(std::ceil(std::sqrt(area[f] / target_area))), 1, 256);
+    k[f] = static_cast<int>(std::clamp(std::ceil(std::sqrt(area[f] / target_area)), 1.0, 256.0));
     start[f + 1] = start[f] + static_cast<std::size_t>(k[f]) * k[f];
   }
   std::vector<Sample> out(start[F]);
@@ -165,6 +165,8 @@ FitReport fit_positions(const SphericalMesh& mesh, const std::vector<Eigen::Vect
 
   double area = 0;
   for (const auto& t : mesh.faces) area += face_area(mesh, t);
+  // A mesh without area (all its points on a line, or not finite) has nothing to fit to.
+  if (!(area > 0) || !std::isfinite(area)) return {};
   const double area_per_vertex = area / V;
   const std::vector<Sample> samples = mesh_samples(mesh, area_per_vertex / options.samples_per_pixel);
   const std::vector<Footprint> foot = footprints(samples, SphereLocator(s, grid.triangles));

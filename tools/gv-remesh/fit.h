@@ -39,7 +39,7 @@ struct FitReport {
 
 // Moves image.position (N×N, sampled at `direction`, one unit direction per pixel as resample takes
 // them) to the fit, with no image triangle turned over against the sampled image; normals and colours
-// are left as sampled.
+// are left as sampled, and so is everything when the mesh has no area.
 FitReport fit_positions(const SphericalMesh& mesh, const std::vector<Eigen::Vector3d>& direction, GeometryImage& image,
                         const FitOptions& options);
 
