@@ -62,9 +62,10 @@ TEST(Colour, LeftOutCameraAgreesWithItsPhotograph) {
 }
 
 // Every limb tip of the true surface (fingertips, toes, the crown) lies on the 257² image's surface, on
-// the first frame of the motions that reach furthest, within 1 cm (measured worst 7.8 mm, the left hand
-// of the kick, on this 2 cm skin that keeps the test short; remesh_bench tips measures every motion on
-// gv-synth's own 1.5 cm skin: worst 3.9 mm, the left hand of the walk).
+// the first frame of the motions that reach furthest, within 1 cm (measured worst 2.6 mm with the fitted
+// positions, 7.8 mm sampled, the left hand of the kick, on this 2 cm skin that keeps the test short;
+// remesh_bench tips measures every motion on gv-synth's own 1.5 cm skin: worst 1.3 mm fitted, the left
+// foot, and 3.9 mm sampled, the left hand of the walk).
 TEST(LimbTips, NoneLost) {
   synth::Actor actor = synth::make_actor(1, 0.02);
   auto tips = testing::limb_tips(actor);
