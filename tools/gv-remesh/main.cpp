@@ -9,6 +9,8 @@
 #include "tools/gv-remesh/colour.h"
 #include "tools/gv-remesh/remesh.h"
 
+#include <sstream>
+
 namespace {
 
 struct Options {
@@ -22,6 +24,8 @@ struct Options {
 int run(const Options& o) {
   if (!gv::remesh::valid_size(o.remesh.size))
     throw gv::UsageError("--size " + std::to_string(o.remesh.size) + ": not 2^k+1 (3 ... 4097) or 255");
+  if (!(o.remesh.fitting.lambda > 0 && o.remesh.fitting.lambda < 1e6))
+    throw gv::UsageError("--fit-lambda " + (std::ostringstream() << o.remesh.fitting.lambda).str() + ": not in (0, 1e6)");
   if (o.output.empty() && o.ply.empty()) throw gv::UsageError("nothing to write: give -o or --ply");
   if (!o.capture.empty() && (o.motion.empty() || o.frame < 0))
     throw gv::UsageError("--capture needs --motion and --frame");
@@ -79,7 +83,7 @@ int main(int argc, char** argv) {
                "to the mesh by least squares");
   app.add_option("--fit-lambda", o.remesh.fitting.lambda,
                  "Weight of the fit's membrane term, relative to the mesh's area per pixel")
-      ->capture_default_str()->check(CLI::PositiveNumber);
+      ->capture_default_str();
   app.add_option("--fit-samples", o.remesh.fitting.samples_per_pixel,
                  "Points the fit samples on the mesh's faces, per pixel (besides the mesh's vertices)")
       ->capture_default_str()->check(CLI::Range(0.1, 1000.0));
