@@ -82,7 +82,8 @@ SphereSample images of the same meshes reach 82.5 and 77.2 dB.
 
 *--fit-lambda* _L_
 	The weight of the fit's membrane term, relative to the mesh's area per pixel; larger keeps the
-	pixels nearer their sampled positions. Default 0.2.
+	pixels nearer their sampled positions; greater than 0 (pixels that no sample sees have no other
+	equation). Default 0.2.
 
 *--fit-samples* _S_
 	The points the fit spreads over the mesh's faces, per pixel, besides the mesh's vertices (every face
