@@ -44,8 +44,9 @@ turns an image triangle over (slivers where the map squeezes the surface), its c
 towards their sampled positions until none is. Normals and colours stay those of the pixel's point of
 the mesh. *--no-fit* gives the paper's sampled image. Measured with *gv-diff*(1) (symmetric RMS as PSNR
 over the bounding-box diagonal) on gv-sphmap's maps of a marching-cubes person at 255×255 and the
-closed Stanford bunny at 257×257: 85.3 and 80.8 dB fitted, 82.4 and 77.1 dB sampled, where Hoppe's
-SphereSample images of the same meshes reach 82.5 and 77.2 dB.
+closed Stanford bunny at 257×257: 89.7 and 81.8 dB fitted, 87.1 and 79.5 dB sampled (90.3, 82.3 and
+87.3, 81.7 dB at 4 million points a side), where Hoppe's SphereSample images of the same meshes reach
+82.5 and 77.2 dB (82.8 and 79.5 dB).
 
 # OPTIONS
 
