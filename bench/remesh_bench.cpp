@@ -173,7 +173,7 @@ int speed(const std::vector<std::string>& a) {
     if (colour) {
       gv::Capture capture(a[3]);
       const int frame = std::stoi(a[5]);
-      auto images = phases.time("images", [&] { return gv::remesh::camera_images(capture, a[4], frame); });
+      auto images = phases.time("images", [&] { return capture.images(a[4], frame); });
       phases.time("colour", [&] { gv::remesh::colour_from_cameras(image, capture.rig().cameras, images); });
     }
     phases.time("write", [&] { gv::write_geometry_image(image, output); });

@@ -2,6 +2,7 @@
 #include "formats/png.h"
 
 #include "libshared/error.h"
+#include "libshared/parallel_for.h"
 
 #include <opencv2/imgproc.hpp>
 
@@ -16,6 +17,7 @@ extern "C" {
 
 #include <algorithm>
 #include <cstdint>
+#include <exception>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -349,6 +351,35 @@ cv::Mat Capture::mask(const std::string& motion, int camera, int frame) const {
   check_size(mask, rig_.cameras[camera], path);
   cv::threshold(mask, mask, 127, 255, cv::THRESH_BINARY);
   return mask;
+}
+
+namespace {
+
+// read(c) for every camera c but `skip`, in parallel; the first camera's error, if any, is rethrown.
+template <class Read> std::vector<cv::Mat> every_camera(std::size_t cameras, int skip, Read read) {
+  std::vector<cv::Mat> out(cameras);
+  std::vector<std::exception_ptr> failed(cameras);
+  parallel_for(cameras, [&](std::size_t c) {
+    if (static_cast<int>(c) == skip) return;
+    try {
+      out[c] = read(static_cast<int>(c));
+    } catch (...) {
+      failed[c] = std::current_exception();
+    }
+  });
+  for (const auto& e : failed)
+    if (e) std::rethrow_exception(e);
+  return out;
+}
+
+} // namespace
+
+std::vector<cv::Mat> Capture::images(const std::string& motion, int frame, int skip) const {
+  return every_camera(rig_.cameras.size(), skip, [&](int c) { return image(motion, c, frame); });
+}
+
+std::vector<cv::Mat> Capture::masks(const std::string& motion, int frame) const {
+  return every_camera(rig_.cameras.size(), -1, [&](int c) { return mask(motion, c, frame); });
 }
 
 std::string Capture::frame_name(int frame) {

@@ -32,6 +32,10 @@ public:
   cv::Mat image(const std::string& motion, int camera, int frame) const;
   // 8-bit single-channel mask (0 or 255 after thresholding at 128), checked against the camera's size.
   cv::Mat mask(const std::string& motion, int camera, int frame) const;
+  // Every camera's image or mask of a frame, in rig order, decoded in parallel on --threads workers; of
+  // several bad ones the first camera's error is thrown, whatever the timing. Camera `skip` stays empty.
+  std::vector<cv::Mat> images(const std::string& motion, int frame, int skip = -1) const;
+  std::vector<cv::Mat> masks(const std::string& motion, int frame) const;
 
   // The frame's PNG, or the camera's video file when the motion has no PNG sequence for it.
   std::filesystem::path image_path(const std::string& motion, int camera, int frame) const;

@@ -3,11 +3,9 @@
 #include "formats/voxel_volume.h"
 #include "libshared/cli.h"
 #include "libshared/error.h"
-#include "libshared/parallel_for.h"
 #include "libshared/stats.h"
 #include "tools/gv-hull/visual_hull.h"
 
-#include <exception>
 #include <sstream>
 
 namespace {
@@ -45,20 +43,10 @@ int run(const Options& o) {
                                       Eigen::Vector3d(o.box[3], o.box[4], o.box[5]));
     if (options.box.isEmpty()) throw gv::UsageError("--box: each minimum must be below its maximum");
   }
-  // The masks decoded in parallel; of several bad ones, the first camera's is reported, whatever the timing.
-  std::vector<cv::Mat> masks(rig.cameras.size());
+  std::vector<cv::Mat> masks;
   {
     gv::Timer timer("read");
-    std::vector<std::exception_ptr> failed(masks.size());
-    gv::parallel_for(masks.size(), [&](std::size_t c) {
-      try {
-        masks[c] = capture.mask(o.motion, static_cast<int>(c), o.frame);
-      } catch (...) {
-        failed[c] = std::current_exception();
-      }
-    });
-    for (const auto& e : failed)
-      if (e) std::rethrow_exception(e);
+    masks = capture.masks(o.motion, o.frame);
   }
   gv::VoxelGrid hull;
   {

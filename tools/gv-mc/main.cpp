@@ -64,9 +64,7 @@ int run(const Options& o) {
   s["components_dropped"] = report.components - 1;
   if (capture) {
     gv::Timer timer("colour");
-    std::vector<cv::Mat> images;
-    for (int c = 0; c < static_cast<int>(capture->rig().cameras.size()); ++c)
-      images.push_back(capture->image(o.motion, c, o.frame));
+    std::vector<cv::Mat> images = capture->images(o.motion, o.frame);
     try {
       s["vertices_seen"] = gv::colour_vertices(mesh, capture->rig().cameras, images);
     } catch (const gv::Error& e) {

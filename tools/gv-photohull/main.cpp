@@ -3,11 +3,9 @@
 #include "formats/voxel_volume.h"
 #include "libshared/cli.h"
 #include "libshared/error.h"
-#include "libshared/parallel_for.h"
 #include "libshared/stats.h"
 #include "tools/gv-photohull/photo_hull.h"
 
-#include <exception>
 
 namespace {
 
@@ -21,23 +19,12 @@ int run(const Options& o) {
   gv::Capture capture(o.capture);
   const gv::Rig& rig = capture.rig();
   gv::VoxelGrid hull;
-  std::vector<cv::Mat> images(rig.cameras.size()), masks(rig.cameras.size());
+  std::vector<cv::Mat> images, masks;
   {
     gv::Timer timer("read");
     hull = gv::grid_from_volume(gv::read_volume(o.hull));
-    // The images decoded in parallel; of several bad ones, the first camera's is reported, whatever the
-    // timing.
-    std::vector<std::exception_ptr> failed(images.size());
-    gv::parallel_for(images.size(), [&](std::size_t c) {
-      try {
-        images[c] = capture.image(o.motion, static_cast<int>(c), o.frame);
-        masks[c] = capture.mask(o.motion, static_cast<int>(c), o.frame);
-      } catch (...) {
-        failed[c] = std::current_exception();
-      }
-    });
-    for (const auto& e : failed)
-      if (e) std::rethrow_exception(e);
+    masks = capture.masks(o.motion, o.frame);
+    images = capture.images(o.motion, o.frame);
   }
   gv::PhotoHull photo;
   {

@@ -2,30 +2,10 @@
 
 #include "libshared/camera_colour.h"
 #include "libshared/octahedral.h"
-#include "libshared/parallel_for.h"
 #include "tools/gv-remesh/colour_fill.h"
 #include "tools/gv-remesh/octahedral_grid.h"
 
-#include <exception>
-
 namespace gv::remesh {
-
-std::vector<cv::Mat> camera_images(const Capture& capture, const std::string& motion, int frame, int exclude) {
-  const std::size_t cameras = capture.rig().cameras.size();
-  std::vector<cv::Mat> images(cameras);
-  std::vector<std::exception_ptr> errors(cameras);
-  parallel_for(cameras, [&](std::size_t c) {
-    if (static_cast<int>(c) == exclude) return;
-    try {
-      images[c] = capture.image(motion, static_cast<int>(c), frame);
-    } catch (...) {
-      errors[c] = std::current_exception();
-    }
-  });
-  for (const auto& e : errors)
-    if (e) std::rethrow_exception(e);
-  return images;
-}
 
 long colour_from_cameras(GeometryImage& image, const std::vector<Camera>& cameras, const std::vector<cv::Mat>& images,
                          int exclude) {

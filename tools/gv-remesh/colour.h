@@ -2,7 +2,6 @@
 // The colour of every pixel of a geometry image from the capture's cameras (libshared/camera_colour.h,
 // the image's own triangulation as the occluder), the pixels no camera saw filled by multiresolution
 // blending (colour_fill.h).
-#include "formats/capture.h"
 #include "formats/geometry_image.h"
 #include "libshared/camera.h"
 
@@ -11,10 +10,6 @@
 #include <vector>
 
 namespace gv::remesh {
-
-// The frame's photographs, one per camera of the rig (an empty Mat for `exclude`), decoded in parallel;
-// the first bad one in rig order is the one reported (gv::Error).
-std::vector<cv::Mat> camera_images(const Capture& capture, const std::string& motion, int frame, int exclude = -1);
 
 // Sets image.colour; returns how many pixels some camera saw. `exclude`: a camera left out (−1: none).
 long colour_from_cameras(GeometryImage& image, const std::vector<Camera>& cameras, const std::vector<cv::Mat>& images,

@@ -43,7 +43,7 @@ int run(const Options& o) {
     gv::Capture capture(o.capture);
     const auto& cameras = capture.rig().cameras;
     int exclude = o.exclude_camera.empty() ? -1 : capture.rig().index(o.exclude_camera, o.capture);
-    std::vector<cv::Mat> images = gv::remesh::camera_images(capture, o.motion, o.frame, exclude);
+    std::vector<cv::Mat> images = capture.images(o.motion, o.frame, exclude);
     timer.stop();
     gv::Timer colour_timer("colour");
     long seen = gv::remesh::colour_from_cameras(image, cameras, images, exclude);
