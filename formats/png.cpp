@@ -5,10 +5,8 @@
 #include <png.h>
 
 #include <algorithm>
-#include <array>
 #include <cerrno>
 #include <csetjmp>
-#include <cstdint>
 #include <cstring>
 #include <fstream>
 #include <vector>
@@ -35,37 +33,6 @@ std::vector<unsigned char> read_bytes(const fs::path& path) {
 bool is_png(const std::vector<unsigned char>& bytes) {
   static const unsigned char signature[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
   return bytes.size() >= 8 && std::memcmp(bytes.data(), signature, 8) == 0;
-}
-
-uint32_t crc32(const unsigned char* data, size_t size) {
-  static const auto table = [] {
-    std::array<uint32_t, 256> t{};
-    for (uint32_t n = 0; n < 256; ++n) {
-      uint32_t c = n;
-      for (int k = 0; k < 8; ++k) c = c & 1 ? 0xedb88320u ^ (c >> 1) : c >> 1;
-      t[n] = c;
-    }
-    return t;
-  }();
-  uint32_t c = 0xffffffffu;
-  for (size_t i = 0; i < size; ++i) c = table[(c ^ data[i]) & 0xff] ^ (c >> 8);
-  return c ^ 0xffffffffu;
-}
-
-// Every chunk whole and with its CRC, up to IEND, so that damage is named before libpng decodes.
-bool png_intact(const std::vector<unsigned char>& bytes) {
-  size_t at = 8;
-  while (at + 12 <= bytes.size()) {
-    const unsigned char* p = bytes.data() + at;
-    const size_t length = (size_t(p[0]) << 24) | (size_t(p[1]) << 16) | (size_t(p[2]) << 8) | p[3];
-    if (length > bytes.size() - at - 12) return false;
-    const uint32_t stored = (uint32_t(p[8 + length]) << 24) | (uint32_t(p[9 + length]) << 16) |
-                            (uint32_t(p[10 + length]) << 8) | p[11 + length];
-    if (crc32(p + 4, length + 4) != stored) return false;
-    if (std::memcmp(p + 4, "IEND", 4) == 0) return true;
-    at += length + 12;
-  }
-  return false;
 }
 
 struct Source {
@@ -100,6 +67,9 @@ bool decode(const std::vector<unsigned char>& bytes, PngChannels channels, cv::M
     return false;
   }
   png_set_read_fn(png, &source, read_from);
+  // Every chunk's CRC checked as libpng reads it, up to IEND: a damaged ancillary chunk is refused too,
+  // not dropped with a warning.
+  png_set_crc_action(png, PNG_CRC_ERROR_QUIT, PNG_CRC_ERROR_QUIT);
   png_read_info(png, info);
   const png_uint_32 width = png_get_image_width(png, info), height = png_get_image_height(png, info);
   const int depth = png_get_bit_depth(png, info), type = png_get_color_type(png, info);
@@ -129,7 +99,6 @@ bool decode(const std::vector<unsigned char>& bytes, PngChannels channels, cv::M
 cv::Mat read_png(const fs::path& path, PngChannels channels) {
   const std::vector<unsigned char> bytes = read_bytes(path);
   if (!is_png(bytes)) throw Error(path.string(), "not a PNG file");
-  if (!png_intact(bytes)) throw Error(path.string(), "corrupt or truncated PNG");
   cv::Mat image;
   std::vector<png_bytep> rows;
   if (!decode(bytes, channels, image, rows) || image.empty()) throw Error(path.string(), "corrupt or truncated PNG");

@@ -58,6 +58,17 @@ TEST(Png, RefusesBadFiles) {
   std::ofstream(path) << "not a picture";
   expect_error(path, "not a PNG file");
   ASSERT_TRUE(cv::imwrite(path.string(), pattern(CV_8UC3)));
+  {
+    // One byte of the image data flipped: the chunk's CRC no longer matches.
+    std::fstream damaged(path, std::ios::in | std::ios::out | std::ios::binary);
+    const auto middle = static_cast<std::streamoff>(fs::file_size(path) / 2);
+    damaged.seekg(middle);
+    const char byte = static_cast<char>(damaged.get() ^ 0x5a);
+    damaged.seekp(middle);
+    damaged.put(byte);
+  }
+  expect_error(path, "corrupt or truncated PNG");
+  ASSERT_TRUE(cv::imwrite(path.string(), pattern(CV_8UC3)));
   fs::resize_file(path, fs::file_size(path) - 20);
   expect_error(path, "corrupt or truncated PNG");
   fs::remove(path);
