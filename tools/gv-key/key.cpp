@@ -344,11 +344,9 @@ cv::Mat key(const cv::Mat& image, const KeyOptions& o, const cv::Mat& plate, con
     mask = labels == kPerson;
   }
   if (o.open > 0)
-    cv::morphologyEx(mask, mask, cv::MORPH_OPEN,
-                     disk(o.open));
+    cv::morphologyEx(mask, mask, cv::MORPH_OPEN, disk(o.open));
   if (o.close > 0)
-    cv::morphologyEx(mask, mask, cv::MORPH_CLOSE,
-                     disk(o.close));
+    cv::morphologyEx(mask, mask, cv::MORPH_CLOSE, disk(o.close));
   mask = largest_component(mask, file);
   fill_small_holes(mask, o.holes);
   // GrabCut's sure person is the key opened by the core's radius, so a person whose limbs are no wider

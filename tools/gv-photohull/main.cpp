@@ -6,7 +6,6 @@
 #include "libshared/stats.h"
 #include "tools/gv-photohull/photo_hull.h"
 
-
 namespace {
 
 struct Options {

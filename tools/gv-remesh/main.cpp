@@ -17,7 +17,6 @@ struct Options {
   std::string input, output, ply;
   std::string capture, motion, exclude_camera;
   int frame = -1;
-  bool no_fit = false;
   gv::remesh::RemeshOptions remesh;
 };
 
@@ -29,14 +28,12 @@ int run(const Options& o) {
   if (o.output.empty() && o.ply.empty()) throw gv::UsageError("nothing to write: give -o or --ply");
   if (!o.capture.empty() && (o.motion.empty() || o.frame < 0))
     throw gv::UsageError("--capture needs --motion and --frame");
-  gv::remesh::RemeshOptions remesh = o.remesh;
-  remesh.fit = !o.no_fit;
   gv::remesh::SphericalMesh mesh;
   {
     gv::Timer timer("read");
     mesh = gv::remesh::read_spherical_mesh(o.input);
   }
-  gv::GeometryImage image = gv::remesh::remesh(mesh, remesh);
+  gv::GeometryImage image = gv::remesh::remesh(mesh, o.remesh);
   auto& s = gv::stats();
   if (!o.capture.empty()) {
     gv::Timer timer("images");
@@ -78,7 +75,7 @@ int main(int argc, char** argv) {
   app.add_option("--density-power", o.remesh.density_power,
                  "Target density D_0 = (the mesh's density)^P: 1 the paper's, 0 uniform on the sphere")
       ->capture_default_str()->check(CLI::Range(0.0, 1.0));
-  app.add_flag("--no-fit", o.no_fit,
+  app.add_flag_callback("--no-fit", [&o] { o.remesh.fit = false; },
                "Sample every pixel's position on the mesh (the paper's image) instead of fitting the positions "
                "to the mesh by least squares");
   app.add_option("--fit-lambda", o.remesh.fitting.lambda,

@@ -178,7 +178,8 @@ std::vector<Vec3> spherical_map(const Mesh& mesh, const SphmapOptions& options) 
   double total_area = 0;
   std::vector<Vec3> normals = vertex_normals(mesh, total_area);
   const double normal_length = options.normal_weight * std::sqrt(total_area);
-  StretchOptions level{options.level_sweeps, options.epsilon, false, 2, normal_length};
+  const StretchOptions level{.sweeps = options.level_sweeps, .epsilon = options.epsilon,
+                             .normal_length = normal_length};
   std::size_t vertices = 4;
   double next_level = 4 * options.growth;
   Progress progress("sphere", pm.splits.size());
@@ -196,8 +197,9 @@ std::vector<Vec3> spherical_map(const Mesh& mesh, const SphmapOptions& options) 
   refine.stop();
   Phase final_stretch("final_stretch");
   int sweeps = optimise_stretch(faces, points, area, normals, refinement.sphere(),
-                                StretchOptions{options.final_sweeps, options.epsilon, true, options.final_norm,
-                                               normal_length});
+                                StretchOptions{.sweeps = options.final_sweeps, .epsilon = options.epsilon,
+                                               .own_area = true, .norm = options.final_norm,
+                                               .normal_length = normal_length});
   final_stretch.stop();
   stats()["final_stretch_sweeps"] = sweeps;
   Phase density("density");
