@@ -36,11 +36,7 @@ using gv::bench::row;
 int frame(const std::string& name, const std::string& dir, const std::string& motion, int frame_number, double voxel) {
   const gv::Capture capture(dir);
   const auto& cameras = capture.rig().cameras;
-  std::vector<cv::Mat> images, masks;
-  for (int c = 0; c < static_cast<int>(cameras.size()); ++c) {
-    images.push_back(capture.image(motion, c, frame_number));
-    masks.push_back(capture.mask(motion, c, frame_number));
-  }
+  const std::vector<cv::Mat> images = capture.images(motion, frame_number), masks = capture.masks(motion, frame_number);
   double total_wall = 0, total_cpu = 0;
   auto report = [&](const std::string& stage, const Clock& clock) {
     const double wall = clock.wall_seconds(), cpu = clock.cpu_used();

@@ -174,10 +174,8 @@ int carve(const std::string& name, const std::string& dir, const std::string& mo
           const std::string& out) {
   std::filesystem::create_directories(out);
   const gv::Capture capture(dir);
-  std::vector<cv::Mat> masks(capture.rig().cameras.size());
-  best_of(name + "/gv_read_masks", [&] {
-    gv::parallel_for(masks.size(), [&](std::size_t c) { masks[c] = capture.mask(motion, static_cast<int>(c), frame); });
-  });
+  std::vector<cv::Mat> masks;
+  best_of(name + "/gv_read_masks", [&] { masks = capture.masks(motion, frame); });
   gv::HullOptions options;
   options.voxel = voxel;
   // The whole of visual_hull, which the peer's row is compared with, then its phases apart: the box

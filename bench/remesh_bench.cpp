@@ -102,8 +102,7 @@ int colour(const std::vector<std::string>& a) {
   gv::remesh::RemeshOptions options;
   options.size = std::stoi(a[5]);
   gv::GeometryImage image = gv::remesh::remesh(gv::remesh::spherical_mesh(truth, dir, false), options);
-  std::vector<cv::Mat> images;
-  for (int c = 0; c < static_cast<int>(cameras.size()); ++c) images.push_back(capture.image(motion, c, frame));
+  const std::vector<cv::Mat> images = capture.images(motion, frame);
   cv::Mat mask = cv::imread(dir + "/truth/" + motion + "/mask/" + camera + "/" + frame_name + ".png", cv::IMREAD_GRAYSCALE);
   const cv::Mat& photo = images[static_cast<std::size_t>(left_out)];
   for (bool leave_out : {true, false}) {

@@ -52,8 +52,7 @@ TEST(Reconstruction, HullOfTrueMasksWithinEightMillimetres) {
 
   // The true masks sit under truth/walk/mask/, which the capture reads as the masks of motion "truth/walk".
   const gv::Capture capture(dir / "cap");
-  std::vector<cv::Mat> masks;
-  for (int c = 0; c < static_cast<int>(capture.rig().cameras.size()); ++c) masks.push_back(capture.mask("truth/walk", c, 0));
+  const std::vector<cv::Mat> masks = capture.masks("truth/walk", 0);
   const gv::VoxelGrid hull = gv::visual_hull(capture.rig(), masks, gv::HullOptions{});
   const gv::MeshArrays mesh = gv::mesh_arrays(gv::make_surface(gv::marching_cubes(hull, 0.5f), gv::SurfaceOptions{}));
   const gv::MeshArrays truth = gv::mesh_arrays(gv::read_mesh((dir / "cap/truth/walk/0000.ply").string()));
@@ -84,11 +83,7 @@ TEST(Reconstruction, PhotoHullCarvesTheIdlePhantomsAndNotTheBody) {
 
   const gv::Capture capture(dir / "cap");
   const auto& cameras = capture.rig().cameras;
-  std::vector<cv::Mat> images, masks;
-  for (int c = 0; c < static_cast<int>(cameras.size()); ++c) {
-    images.push_back(capture.image("idle", c, 0));
-    masks.push_back(capture.mask("truth/idle", c, 0));
-  }
+  const std::vector<cv::Mat> images = capture.images("idle", 0), masks = capture.masks("truth/idle", 0);
   const gv::VoxelGrid hull = gv::visual_hull(capture.rig(), masks, gv::HullOptions{});
   const gv::PhotoHull photo = gv::photo_hull(cameras, images, masks, hull, gv::PhotoHullOptions{});
   auto mesh_of = [](const gv::VoxelGrid& grid) {
