@@ -157,13 +157,18 @@ openvdb::math::Transform::Ptr volume_transform(double voxel_size, const Eigen::V
   return transform;
 }
 
-Volume read_volume(const std::string& path) {
+Volume read_volume(const std::string& path, VolumeGrids wanted) {
   initialize();
   check_file(path);
   return guarded(path, [&] {
     openvdb::io::File file(path);
     file.open(false);
-    openvdb::GridPtrVecPtr grids = file.getGrids();
+    openvdb::GridPtrVecPtr grids;
+    if (wanted == VolumeGrids::occupancy && file.hasGrid(kOccupancy)) {
+      grids = std::make_shared<openvdb::GridPtrVec>(1, file.readGrid(kOccupancy));
+    } else {
+      grids = file.getGrids(); // all of them, to name them when the occupancy is missing
+    }
     file.close();
     Volume volume;
     std::string names;

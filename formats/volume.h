@@ -23,10 +23,14 @@ struct Volume {
 // A grid transform with cubic voxels of `voxel_size` whose voxel (0, 0, 0) is centred at `origin`.
 openvdb::math::Transform::Ptr volume_transform(double voxel_size, const Eigen::Vector3d& origin);
 
-// Reads the "occupancy" grid and, when present, the "colour" grid. A missing, empty, truncated or not-VDB
-// file, no occupancy FloatGrid, non-uniform voxels or a colour grid on other voxels throw
-// gv::Error(path, reason).
-Volume read_volume(const std::string& path);
+// Which grids read_volume reads: both, or the occupancy alone (a mesher needs no colour; reading the
+// colour grid costs more than the occupancy).
+enum class VolumeGrids { all, occupancy };
+
+// Reads the "occupancy" grid and, when present and asked for, the "colour" grid. A missing, empty,
+// truncated or not-VDB file, no occupancy FloatGrid, non-uniform voxels or a colour grid on other voxels
+// throw gv::Error(path, reason).
+Volume read_volume(const std::string& path, VolumeGrids grids = VolumeGrids::all);
 
 // Writes atomically, Blosc- or zip-compressed as OpenVDB does by default. OpenVDB stamps each file with
 // a random UUID; it is replaced by one derived from the file's other bytes, so the same volume gives the

@@ -54,9 +54,9 @@ gv::Volume ball() {
   return volume;
 }
 
-std::string error_of(const std::string& path) {
+std::string error_of(const std::string& path, gv::VolumeGrids grids = gv::VolumeGrids::all) {
   try {
-    gv::read_volume(path);
+    gv::read_volume(path, grids);
   } catch (const gv::Error& e) {
     EXPECT_EQ(e.file(), path);
     return e.reason();
@@ -81,6 +81,12 @@ TEST(Volume, RoundTripAndStableBytes) {
   auto a = volume.colour->getConstAccessor();
   for (auto it = back.colour->cbeginValueOn(); it; ++it) EXPECT_EQ(*it, a.getValue(it.getCoord()));
   for (auto it = back.occupancy->cbeginValueOn(); it; ++it) EXPECT_EQ(*it, 1.0f);
+
+  // The occupancy alone: the same grid, no colour read.
+  gv::Volume occupancy = gv::read_volume(dir / "a.vdb", gv::VolumeGrids::occupancy);
+  ASSERT_TRUE(occupancy.occupancy && !occupancy.colour);
+  EXPECT_EQ(occupancy.occupancy->activeVoxelCount(), volume.occupancy->activeVoxelCount());
+  EXPECT_EQ(occupancy.occupancy->transform(), volume.occupancy->transform());
 
   gv::write_volume(back, dir / "b.vdb");
   EXPECT_EQ(bytes_of(dir / "a.vdb"), bytes_of(dir / "b.vdb"));
@@ -109,12 +115,15 @@ TEST(Volume, BadFiles) {
   for (std::size_t keep : {std::size_t(30), bytes.size() / 3, bytes.size() - 100}) {
     write_bytes(dir / "cut.vdb", bytes.substr(0, keep));
     EXPECT_NE(error_of(dir / "cut.vdb").find("truncated"), std::string::npos) << keep;
+    EXPECT_NE(error_of(dir / "cut.vdb", gv::VolumeGrids::occupancy).find("truncated"), std::string::npos) << keep;
   }
 
   auto density = openvdb::FloatGrid::create();
   density->setName("density");
   openvdb::io::File(dir / "density.vdb").write({density});
   EXPECT_EQ(error_of(dir / "density.vdb"), "no FloatGrid named \"occupancy\" (grids: density (Tree_float_5_4_3))");
+  EXPECT_EQ(error_of(dir / "density.vdb", gv::VolumeGrids::occupancy),
+            "no FloatGrid named \"occupancy\" (grids: density (Tree_float_5_4_3))");
 
   auto stretched = openvdb::FloatGrid::create();
   stretched->setName("occupancy");

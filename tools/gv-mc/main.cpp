@@ -30,7 +30,7 @@ int run(const Options& o) {
   gv::VoxelGrid grid;
   {
     gv::Timer timer("read");
-    grid = gv::grid_from_volume(gv::read_volume(o.volume));
+    grid = gv::grid_from_volume(gv::read_volume(o.volume, gv::VolumeGrids::occupancy));
   }
   auto& s = gv::stats();
   if (!o.keep_topology) {

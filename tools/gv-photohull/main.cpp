@@ -21,7 +21,7 @@ int run(const Options& o) {
   std::vector<cv::Mat> images, masks;
   {
     gv::Timer timer("read");
-    hull = gv::grid_from_volume(gv::read_volume(o.hull));
+    hull = gv::grid_from_volume(gv::read_volume(o.hull, gv::VolumeGrids::occupancy));
     masks = capture.masks(o.motion, o.frame);
     images = capture.images(o.motion, o.frame);
   }
