@@ -7,6 +7,11 @@
 //   reconstruction_bench iou NAME CAPTURE MOTION FRAME MESH
 //       MESH rasterised into every camera of the capture and compared with the frame's masks: mean,
 //       lowest and highest intersection over union.
+//   reconstruction_bench colour NAME CAPTURE MOTION FRAME MESH [PICTURE]
+//       the vertex colours gv-mc gives MESH, judged camera by camera: the mesh coloured from all the
+//       other cameras, seen through the one left out and compared with its photograph over its mask
+//       (PSNR, peak 1: mean and lowest over the cameras), and the same with every camera colouring; with
+//       PICTURE, the first camera's photograph beside the left-out view as a PNG.
 //   reconstruction_bench carve NAME CAPTURE MOTION FRAME VOXEL OUTDIR [THREADS]
 //       the visual hull of the frame at VOXEL metres and its Marching Cubes surface, timed in process
 //       on THREADS threads (wall and CPU seconds, the quickest of three runs), with the dense occupancy
@@ -22,10 +27,15 @@
 #include "formats/voxel_volume.h"
 #include "libshared/parallel_for.h"
 #include "libshared/point_mesh_distance.h"
+#include "libshared/surface_view.h"
 #include "tools/gv-hull/visual_hull.h"
 #include "tools/gv-mc/genus_zero.h"
 #include "tools/gv-mc/marching_cubes.h"
 #include "tools/gv-mc/surface.h"
+#include "tools/gv-mc/vertex_colour.h"
+
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
 
 #include <nlohmann/json.hpp>
 #include <tbb/global_control.h>
@@ -122,6 +132,59 @@ int iou(const std::string& name, const std::string& dir, const std::string& moti
   return 0;
 }
 
+// The mesh through `camera` with its vertex colours.
+gv::SurfaceView mesh_view(const gv::Camera& camera, const gv::Mesh& mesh) {
+  std::vector<Eigen::Vector3f> positions, colours;
+  for (auto v : mesh.vertices()) {
+    const auto& p = mesh.point(v);
+    const auto& c = mesh.color(v);
+    positions.emplace_back(static_cast<float>(p[0]), static_cast<float>(p[1]), static_cast<float>(p[2]));
+    colours.emplace_back(c[0] / 255.0f, c[1] / 255.0f, c[2] / 255.0f);
+  }
+  std::vector<std::array<int, 3>> triangles;
+  for (auto f : mesh.faces()) {
+    std::array<int, 3> t{};
+    int k = 0;
+    for (auto v : mesh.fv_range(f)) t[static_cast<std::size_t>(k++)] = v.idx();
+    triangles.push_back(t);
+  }
+  return gv::render_surface(camera, positions, colours, triangles);
+}
+
+int colour(const std::string& name, const std::string& dir, const std::string& motion, int frame,
+           const std::string& path, const std::string& picture) {
+  const gv::Capture capture(dir);
+  const auto& cameras = capture.rig().cameras;
+  const std::vector<cv::Mat> images = capture.images(motion, frame), masks = capture.masks(motion, frame);
+  gv::Mesh mesh = gv::read_mesh(path);
+  for (bool leave_out : {true, false}) {
+    std::vector<double> psnr(cameras.size());
+    // One camera at a time (colour_vertices runs its cameras in parallel itself).
+    for (std::size_t c = 0; c < cameras.size(); ++c) {
+      std::vector<cv::Mat> others = images;
+      if (leave_out) others[c] = cv::Mat();
+      gv::Mesh coloured = mesh;
+      gv::colour_vertices(coloured, cameras, others);
+      const gv::SurfaceView view = mesh_view(cameras[c], coloured);
+      psnr[c] = gv::masked_psnr(view, images[c], masks[c] >= 128);
+      if (leave_out && c == 0 && !picture.empty()) {
+        cv::Mat seen;
+        view.colour.convertTo(seen, CV_8UC3, 255);
+        cv::cvtColor(seen, seen, cv::COLOR_RGB2BGR);
+        cv::Mat pair;
+        cv::hconcat(images[c], seen, pair);
+        if (!cv::imwrite(picture, pair)) throw std::runtime_error(picture + ": cannot write");
+      }
+    }
+    double sum = 0;
+    for (double p : psnr) sum += p;
+    const std::string kind = leave_out ? "/left_out_psnr" : "/all_cameras_psnr";
+    row(name + kind + "_mean", sum / static_cast<double>(psnr.size()), "dB");
+    row(name + kind + "_min", *std::min_element(psnr.begin(), psnr.end()), "dB");
+  }
+  return 0;
+}
+
 void write_npy(const gv::VoxelGrid& grid, const std::string& path) {
   std::string header = "{'descr': '<f4', 'fortran_order': False, 'shape': (" + std::to_string(grid.dims.z()) +
                        ", " + std::to_string(grid.dims.y()) + ", " + std::to_string(grid.dims.x()) + "), }";
@@ -211,6 +274,8 @@ int main(int argc, char** argv) {
   try {
     if (a.size() == 4 && a[0] == "distance") return distance(a[1], a[2], a[3]);
     if (a.size() == 6 && a[0] == "iou") return iou(a[1], a[2], a[3], std::stoi(a[4]), a[5]);
+    if ((a.size() == 6 || a.size() == 7) && a[0] == "colour")
+      return colour(a[1], a[2], a[3], std::stoi(a[4]), a[5], a.size() == 7 ? a[6] : "");
     if ((a.size() == 7 || a.size() == 8) && a[0] == "carve") {
       const tbb::global_control threads(tbb::global_control::max_allowed_parallelism,
                                         a.size() == 8 ? std::stoul(a[7]) : 2);
@@ -221,6 +286,6 @@ int main(int argc, char** argv) {
     return 1;
   }
   std::cerr << "usage: reconstruction_bench distance NAME MESH TRUTH | iou NAME CAPTURE MOTION FRAME MESH |"
-               " carve NAME CAPTURE MOTION FRAME VOXEL OUTDIR [THREADS]\n";
+               " colour NAME CAPTURE MOTION FRAME MESH [PICTURE] | carve NAME CAPTURE MOTION FRAME VOXEL OUTDIR [THREADS]\n";
   return 2;
 }

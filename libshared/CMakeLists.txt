@@ -17,3 +17,4 @@ target_link_libraries(gv_shared PUBLIC CLI11::CLI11 nlohmann_json::nlohmann_json
   Threads::Threads)
 target_link_libraries(gv_shared PUBLIC OpenMeshCore)
 gv_add_library(gv_camera_colour SOURCES camera_colour.cpp visibility.cpp LIBS opencv_core)
+gv_add_library(gv_surface_view SOURCES surface_view.cpp LIBS opencv_core)

@@ -1,2 +1,2 @@
 gv_add_unit_test(remesh_test SOURCES remesh_test.cpp LIBS gv_remesh gv_diff gv_format_mesh)
-gv_add_unit_test(remesh_synth_test SOURCES synth_test.cpp LIBS gv_remesh_colour gv_sphmap gv_synth gv_format_capture gv_format_mesh opencv_imgcodecs)
+gv_add_unit_test(remesh_synth_test SOURCES synth_test.cpp LIBS gv_remesh_colour gv_surface_view gv_sphmap gv_synth gv_format_capture gv_format_mesh opencv_imgcodecs)

@@ -4,9 +4,10 @@
 // keep the test to seconds; remesh_bench measures the full figures.
 #include "formats/capture.h"
 #include "formats/mesh.h"
+#include "libshared/octahedral.h"
+#include "libshared/surface_view.h"
 #include "tests/remesh/synth_frame.h"
 #include "tools/gv-remesh/colour.h"
-#include "tools/gv-remesh/view.h"
 #include "tools/gv-synth/synth.h"
 
 #include <gtest/gtest.h>
@@ -55,8 +56,9 @@ TEST(Colour, LeftOutCameraAgreesWithItsPhotograph) {
   options.size = 129;
   GeometryImage image = remesh(spherical_mesh(truth, "truth", false), options);
   colour_from_cameras(image, cameras, images, left_out);
-  const double psnr = masked_psnr(render_view(cameras[static_cast<std::size_t>(left_out)], image),
-                                  images[static_cast<std::size_t>(left_out)], mask);
+  const SurfaceView view = render_surface(cameras[static_cast<std::size_t>(left_out)], image.position, image.colour,
+                                          octahedral_triangles(image.size));
+  const double psnr = masked_psnr(view, images[static_cast<std::size_t>(left_out)], mask);
   std::cout << "left-out camera PSNR " << psnr << " dB\n";
   EXPECT_GT(psnr, 23.0);
 }

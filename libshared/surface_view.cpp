@@ -1,28 +1,28 @@
-#include "tools/gv-remesh/view.h"
-
-#include "libshared/octahedral.h"
+#include "libshared/surface_view.h"
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
 
-namespace gv::remesh {
+namespace gv {
 
-View render_view(const Camera& camera, const GeometryImage& image) {
-  const int W = camera.width, H = camera.height, N = image.size;
-  View view;
+SurfaceView render_surface(const Camera& camera, const std::vector<Eigen::Vector3f>& positions,
+                           const std::vector<Eigen::Vector3f>& colours,
+                           const std::vector<std::array<int, 3>>& triangles) {
+  const int W = camera.width, H = camera.height;
+  SurfaceView view;
   view.colour = cv::Mat(H, W, CV_32FC3, cv::Scalar::all(0));
   view.covered = cv::Mat(H, W, CV_8U, cv::Scalar(0));
   std::vector<float> depth(static_cast<std::size_t>(W) * H, std::numeric_limits<float>::infinity());
-  const std::size_t pixels = static_cast<std::size_t>(N) * N;
-  std::vector<Eigen::Vector2d> xy(pixels);
-  std::vector<double> z(pixels);
-  for (std::size_t i = 0; i < pixels; ++i) {
-    Eigen::Vector3d X = image.position[i].cast<double>();
+  const std::size_t n = positions.size();
+  std::vector<Eigen::Vector2d> xy(n);
+  std::vector<double> z(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    Eigen::Vector3d X = positions[i].cast<double>();
     z[i] = camera.to_camera(X).z();
     if (z[i] > 0) xy[i] = camera.project(X);
   }
-  for (const auto& t : octahedral_triangles(N)) {
+  for (const auto& t : triangles) {
     if (z[t[0]] <= 0 || z[t[1]] <= 0 || z[t[2]] <= 0) continue;
     const Eigen::Vector2d &a = xy[t[0]], &b = xy[t[1]], &c = xy[t[2]];
     const double area = (b - a).x() * (c - a).y() - (b - a).y() * (c - a).x();
@@ -47,8 +47,8 @@ View render_view(const Camera& camera, const GeometryImage& image) {
         if (!(d < buffer)) continue;
         buffer = d;
         w /= inverse_depth;
-        Eigen::Vector3f rgb = w.cast<float>()[0] * image.colour[t[0]] + w.cast<float>()[1] * image.colour[t[1]] +
-                              w.cast<float>()[2] * image.colour[t[2]];
+        const Eigen::Vector3f wf = w.cast<float>();
+        const Eigen::Vector3f rgb = wf[0] * colours[t[0]] + wf[1] * colours[t[1]] + wf[2] * colours[t[2]];
         view.colour.at<cv::Vec3f>(y, x) = cv::Vec3f(rgb.x(), rgb.y(), rgb.z());
         view.covered.at<unsigned char>(y, x) = 255;
       }
@@ -56,7 +56,7 @@ View render_view(const Camera& camera, const GeometryImage& image) {
   return view;
 }
 
-double masked_psnr(const View& view, const cv::Mat& photo, const cv::Mat& mask) {
+double masked_psnr(const SurfaceView& view, const cv::Mat& photo, const cv::Mat& mask) {
   double sum = 0;
   long count = 0;
   for (int y = 0; y < photo.rows; ++y)
@@ -75,4 +75,4 @@ double masked_psnr(const View& view, const cv::Mat& photo, const cv::Mat& mask) 
   return mse > 0 ? -10 * std::log10(mse) : std::numeric_limits<double>::infinity();
 }
 
-} // namespace gv::remesh
+} // namespace gv
