@@ -132,25 +132,6 @@ int iou(const std::string& name, const std::string& dir, const std::string& moti
   return 0;
 }
 
-// The mesh through `camera` with its vertex colours.
-gv::SurfaceView mesh_view(const gv::Camera& camera, const gv::Mesh& mesh) {
-  std::vector<Eigen::Vector3f> positions, colours;
-  for (auto v : mesh.vertices()) {
-    const auto& p = mesh.point(v);
-    const auto& c = mesh.color(v);
-    positions.emplace_back(static_cast<float>(p[0]), static_cast<float>(p[1]), static_cast<float>(p[2]));
-    colours.emplace_back(c[0] / 255.0f, c[1] / 255.0f, c[2] / 255.0f);
-  }
-  std::vector<std::array<int, 3>> triangles;
-  for (auto f : mesh.faces()) {
-    std::array<int, 3> t{};
-    int k = 0;
-    for (auto v : mesh.fv_range(f)) t[static_cast<std::size_t>(k++)] = v.idx();
-    triangles.push_back(t);
-  }
-  return gv::render_surface(camera, positions, colours, triangles);
-}
-
 int colour(const std::string& name, const std::string& dir, const std::string& motion, int frame,
            const std::string& path, const std::string& picture) {
   const gv::Capture capture(dir);
@@ -165,7 +146,7 @@ int colour(const std::string& name, const std::string& dir, const std::string& m
       if (leave_out) others[c] = cv::Mat();
       gv::Mesh coloured = mesh;
       gv::colour_vertices(coloured, cameras, others);
-      const gv::SurfaceView view = mesh_view(cameras[c], coloured);
+      const gv::SurfaceView view = gv::render_mesh(cameras[c], coloured);
       psnr[c] = gv::masked_psnr(view, images[c], masks[c] >= 128);
       if (leave_out && c == 0 && !picture.empty()) {
         cv::Mat seen;

@@ -56,6 +56,24 @@ SurfaceView render_surface(const Camera& camera, const std::vector<Eigen::Vector
   return view;
 }
 
+SurfaceView render_mesh(const Camera& camera, const Mesh& mesh) {
+  std::vector<Eigen::Vector3f> positions, colours;
+  for (auto v : mesh.vertices()) {
+    const auto& p = mesh.point(v);
+    const auto& c = mesh.color(v);
+    positions.emplace_back(static_cast<float>(p[0]), static_cast<float>(p[1]), static_cast<float>(p[2]));
+    colours.emplace_back(c[0] / 255.0f, c[1] / 255.0f, c[2] / 255.0f);
+  }
+  std::vector<std::array<int, 3>> triangles;
+  for (auto f : mesh.faces()) {
+    std::array<int, 3> t{};
+    std::size_t k = 0;
+    for (auto v : mesh.fv_range(f)) t[k++] = v.idx();
+    triangles.push_back(t);
+  }
+  return render_surface(camera, positions, colours, triangles);
+}
+
 double masked_psnr(const SurfaceView& view, const cv::Mat& photo, const cv::Mat& mask) {
   double sum = 0;
   long count = 0;
