@@ -42,7 +42,11 @@ The defaults were chosen on *gv-synth* captures (10 cameras, 720×576, 1 cm voxe
 a threshold of 5 the carving of an idle frame no longer stops within 64 passes, as it digs into the true
 surface, while a threshold of 20 with no adaptive term leaves most of the hull's false concavity fillers
 (the mean distance from the mesh to the true surface is 10.4 mm on that frame, 7.8 mm with the
-defaults). Noisier cameras want a higher threshold.
+defaults). Real cameras, whose colour responses differ, want a higher threshold: on the Tsinghua dome
+frame (20 cameras) the default carves 95 % of the 1 cm hull, while *--threshold 25* carves 0.9 % and
+lifts the coloured mesh's PSNR in the cameras left out of its colouring from 19.96 dB (the visual hull's)
+to 20.30 dB; on the Middlebury temple, whose columns are a few voxels thick, any threshold up to 25
+carves into them, and its visual hull is the better surface (*scripts/bench-reconstruction*).
 
 # OPTIONS
 
