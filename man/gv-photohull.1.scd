@@ -42,11 +42,18 @@ The defaults were chosen on *gv-synth* captures (10 cameras, 720×576, 1 cm voxe
 a threshold of 5 the carving of an idle frame no longer stops within 64 passes, as it digs into the true
 surface, while a threshold of 20 with no adaptive term leaves most of the hull's false concavity fillers
 (the mean distance from the mesh to the true surface is 10.4 mm on that frame, 7.8 mm with the
-defaults). Real cameras, whose colour responses differ, want a higher threshold: on the Tsinghua dome
-frame (20 cameras) the default carves 95 % of the 1 cm hull, while *--threshold 25* carves 0.9 % and
-lifts the coloured mesh's PSNR in the cameras left out of its colouring from 19.96 dB (the visual hull's)
-to 20.30 dB; on the Middlebury temple, whose columns are a few voxels thick, any threshold up to 25
-carves into them, and its visual hull is the better surface (*scripts/bench-reconstruction*).
+defaults).
+
+Real cameras agree less than *gv-synth*'s: their colour responses differ by a few per cent and their
+calibration by a pixel, so that on the Tsinghua dome frame (20 cameras) the median σ of the visual
+hull's surface is 8.9 levels against 1.2 on a *gv-synth* frame, and a threshold of 6 carves 95 % of
+the hull (one true voxel carved exposes the inside, which no camera sees, and the carving runs on).
+The threshold is therefore raised to at least *--relative* times that median, measured on the first
+pass; on *gv-synth* frames it stays 6. On the Tsinghua frame it becomes 35, carves 0.2 % of the 1 cm
+hull, and the coloured mesh seen through each camera left out of its colouring gains 0.18 dB over the
+visual hull's (20.14 against 19.96 dB); on the Middlebury temple (49) it carves 0.6 % and leaves the
+columns whole (17.35 against 17.43 dB), where a fixed 25 cuts them (16.37 dB)
+(*scripts/bench-reconstruction*).
 
 # OPTIONS
 
@@ -63,6 +70,11 @@ carves into them, and its visual hull is the better surface (*scripts/bench-reco
 *--adaptive* _A_
 	Raise the threshold by _A_ times the pixels' standard deviation within each camera (default 1;
 	0 gives a fixed threshold).
+
+*--relative* _R_
+	Raise the threshold to at least _R_ times the median σ of the visual hull's surface voxels, the
+	disagreement of this capture's cameras on a true surface (default 4; 0 keeps *--threshold* as it
+	is).
 
 *--min-views* _K_
 	Never carve a voxel seen by fewer than _K_ cameras (default 2).

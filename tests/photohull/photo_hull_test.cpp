@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <numbers>
 
@@ -144,6 +145,53 @@ TEST(PhotoHull, CarvesThePhantomBetweenTheBallsAndNothingInside) {
   ASSERT_GT(phantom, 0);
   EXPECT_GT(phantom_carved, phantom / 2);
   EXPECT_LT(surface_error(photo.grid), surface_error(s.hull));
+}
+
+// Voxels of the hull carved deeper than 1.5 voxels inside the true surface, and the share of the
+// phantom's voxels (more than 2 voxels outside it) carved.
+struct Carving {
+  long inside = 0;
+  double phantom = 0;
+};
+Carving carving(const gv::VoxelGrid& hull, const gv::VoxelGrid& photo) {
+  Carving out;
+  long phantom = 0, phantom_carved = 0;
+  for (std::size_t i = 0; i < hull.value.size(); ++i) {
+    if (hull.value[i] < 0.5f) continue;
+    const auto nx = static_cast<std::size_t>(hull.dims.x()), ny = static_cast<std::size_t>(hull.dims.y());
+    const Eigen::Vector3d x = hull.centre(static_cast<int>(i % nx), static_cast<int>((i / nx) % ny), static_cast<int>(i / (nx * ny)));
+    const double d = distance_to_surface(x);
+    const bool carved = photo.value[i] < 0.5f;
+    out.inside += carved && d < -1.5 * hull.voxel;
+    if (d > 2 * hull.voxel) ++phantom, phantom_carved += carved;
+  }
+  out.phantom = static_cast<double>(phantom_carved) / static_cast<double>(phantom);
+  return out;
+}
+
+// Real cameras differ in gain: here by up to ±8 % per channel. At a fixed threshold the views of the
+// true surface disagree by more than it, the carving breaks through and eats the balls; the threshold
+// raised to a multiple of the surface's median disagreement carves the phantom and nothing inside.
+TEST(PhotoHull, UnequalCamerasRaiseTheThreshold) {
+  const Scene& s = scene();
+  std::vector<cv::Mat> images;
+  for (std::size_t c = 0; c < s.images.size(); ++c) {
+    const double g = 0.08 * std::sin(2.1 * static_cast<double>(c) + 0.3);
+    cv::Mat scaled;
+    cv::multiply(s.images[c], cv::Scalar(1 + g, 1 - g, 1 + 0.5 * g), scaled);
+    images.push_back(scaled);
+  }
+  gv::PhotoHullOptions fixed;
+  fixed.relative = 0;
+  const gv::PhotoHull naive = gv::photo_hull(s.cameras, images, s.masks, s.hull, fixed);
+  const gv::PhotoHull photo = gv::photo_hull(s.cameras, images, s.masks, s.hull, {});
+  const Carving a = carving(s.hull, naive.grid), b = carving(s.hull, photo.grid);
+  std::printf("fixed threshold %.1f: %ld voxels carved inside, %.2f of the phantom; relative %.1f: %ld, %.2f\n",
+              naive.threshold, a.inside, a.phantom, photo.threshold, b.inside, b.phantom);
+  EXPECT_GT(a.inside, 0);
+  EXPECT_GT(photo.threshold, naive.threshold);
+  EXPECT_EQ(b.inside, 0);
+  EXPECT_GT(b.phantom, 0.5);
 }
 
 TEST(PhotoHull, KeepsOccupancyAndColoursTheSurface) {

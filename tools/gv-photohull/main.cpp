@@ -36,6 +36,7 @@ int run(const Options& o) {
     }
   }
   gv::stats()["iterations"] = photo.iterations;
+  gv::stats()["threshold"] = photo.threshold;
   const long hull_voxels = hull.occupied();
   gv::stats()["hull_voxels"] = hull_voxels;
   gv::stats()["carved"] = photo.carved;
@@ -43,7 +44,8 @@ int run(const Options& o) {
   gv::stats()["surface"] = photo.surface;
   gv::stats()["unseen"] = photo.unseen;
   gv::note("photo hull: " + std::to_string(photo.carved) + " of " + std::to_string(hull_voxels) +
-           " voxels carved in " + std::to_string(photo.iterations) + " passes");
+           " voxels carved in " + std::to_string(photo.iterations) + " passes at a threshold of " +
+           std::to_string(photo.threshold));
   if (!photo.converged)
     gv::warn("stopped after " + std::to_string(photo.iterations) + " passes with voxels still inconsistent");
   gv::Timer timer("write");
@@ -68,6 +70,9 @@ int main(int argc, char** argv) {
       ->capture_default_str()->check(gv::non_negative);
   app.add_option("--adaptive", o.photo.adaptive,
                  "Raise the threshold by this many times the pixels' standard deviation within each view")
+      ->capture_default_str()->check(gv::non_negative);
+  app.add_option("--relative", o.photo.relative,
+                 "Raise the threshold to at least this many times the median standard deviation on the visual hull's surface (0: off)")
       ->capture_default_str()->check(gv::non_negative);
   app.add_option("--min-views", o.photo.min_views, "Never carve a voxel seen by fewer cameras")
       ->capture_default_str()->check(gv::positive);

@@ -346,10 +346,24 @@ Consistency consistency(const std::vector<std::vector<Gathered>>& per_camera, co
   return out;
 }
 
+// The median σ over the surface voxels that enough views judge (0 when there are none).
+double median_sigma(const std::vector<std::size_t>& surface, const std::vector<std::int32_t>& id,
+                    const std::vector<Consistency>& judged, const PhotoHullOptions& options) {
+  std::vector<double> sigma;
+  for (const std::size_t v : surface) {
+    const Consistency& j = judged[static_cast<std::size_t>(id[v])];
+    if (j.views >= options.min_views) sigma.push_back(j.sigma);
+  }
+  if (sigma.empty()) return 0;
+  std::nth_element(sigma.begin(), sigma.begin() + static_cast<long>(sigma.size() / 2), sigma.end());
+  return sigma[sigma.size() / 2];
+}
+
 void check_inputs(const std::vector<Camera>& cameras, const std::vector<cv::Mat>& images,
                   const std::vector<cv::Mat>& masks, const PhotoHullOptions& options) {
   if (!(options.threshold >= 0)) throw UsageError("--threshold must be at least 0");
   if (!(options.adaptive >= 0)) throw UsageError("--adaptive must be at least 0");
+  if (!(options.relative >= 0)) throw UsageError("--relative must be at least 0");
   if (options.min_views < 1) throw UsageError("--min-views must be at least 1");
   if (options.max_iterations < 1) throw UsageError("--iterations must be at least 1");
   if (images.size() != cameras.size() || masks.size() != cameras.size())
@@ -492,12 +506,13 @@ PhotoHull photo_hull(const std::vector<Camera>& cameras, const std::vector<cv::M
       judged[k] = consistency(per_camera, eyes, k, voxel_centre(out.grid, v), normal[k]);
       stale[k] = 0;
     });
+    if (out.iterations == 0) out.threshold = std::max(options.threshold, options.relative * median_sigma(surface, id, judged, options));
     if (out.iterations == options.max_iterations) break;
     ++out.iterations;
     carved.clear();
     for (const std::size_t v : surface) {
       const Consistency& j = judged[static_cast<std::size_t>(id[v])];
-      if (j.views >= options.min_views && j.sigma > options.threshold + options.adaptive * j.within) carved.push_back(v);
+      if (j.views >= options.min_views && j.sigma > out.threshold + options.adaptive * j.within) carved.push_back(v);
     }
     if (carved.empty()) {
       out.converged = true;

@@ -21,6 +21,14 @@
 // too. All the inconsistent voxels of a pass go at once; the passes repeat until one carves nothing or
 // max_iterations is reached.
 //
+// How well cameras agree on a true surface differs between captures: gv-synth's cameras render one
+// colour response, while real ones differ by a few per cent in gain and by a pixel in calibration, so
+// that on the Tsinghua dome frame the median σ of the visual hull's surface is 8.9 levels against 1.2 on
+// a gv-synth frame, and a threshold made for the one carves most of the other's body away (one true
+// voxel carved exposes the inside, which no camera sees, and the carving runs on). The threshold is
+// therefore at least `relative` times that median, measured on the first pass: the disagreement of
+// this capture's cameras on its own surface sets the scale of what counts as disagreeing.
+//
 // Kept voxels keep the hull's fractional occupancy; each final surface voxel's mean colour is returned.
 #include "libshared/camera.h"
 #include "libshared/voxel_grid.h"
@@ -35,6 +43,7 @@ namespace gv {
 struct PhotoHullOptions {
   double threshold = 6;    // σ above which a voxel's colours disagree, 8-bit levels,
   double adaptive = 1;     // plus this many times σ_w, the pixels' own spread within each view
+  double relative = 4;     // threshold at least this many times the median σ of the hull's surface (0: off)
   int min_views = 2;       // a voxel seen by fewer cameras is never carved
   int max_iterations = 64; // passes at most
 };
@@ -45,6 +54,7 @@ struct PhotoHull {
                                        // see a final surface voxel, zero elsewhere
   int iterations = 0;                  // carving passes run
   bool converged = false;              // the last pass carved nothing (else max_iterations stopped it)
+  double threshold = 0;                // the threshold used: options.threshold, or `relative` × median σ
   long carved = 0;                     // voxels carved in all
   long surface = 0;                    // final surface voxels
   long unseen = 0;                     // final surface voxels seen by no camera
