@@ -146,6 +146,12 @@ One image, against a green floor and a dark wall:
 
 	gv-key WD2_0_00020.png -o mask.png
 
+An object on black cloth (the Middlebury temple, imported by *gv-import*): the pixels brighter than
+0.12 are object, the largest region of them kept and its small holes filled, with no GrabCut, whose
+band would take in the lit folds of the cloth:
+
+	gv-key temple --motion static --frame 0 --dark 0.12 --grabcut 0
+
 # SEE ALSO
 
 *gv-synth*(1), *gv-hull*(1)
