@@ -123,30 +123,6 @@ double surface_error(const gv::VoxelGrid& g) {
   return sum / static_cast<double>(n);
 }
 
-TEST(PhotoHull, CarvesThePhantomBetweenTheBallsAndNothingInside) {
-  const Scene& s = scene();
-  gv::PhotoHull photo = gv::photo_hull(s.cameras, s.images, s.masks, s.hull, {});
-  EXPECT_TRUE(photo.converged);
-  EXPECT_GT(photo.carved, 0);
-  long carved_inside = 0, phantom = 0, phantom_carved = 0;
-  for (std::size_t i = 0; i < s.hull.value.size(); ++i) {
-    if (s.hull.value[i] < 0.5f) continue;
-    const auto nx = static_cast<std::size_t>(s.hull.dims.x()), ny = static_cast<std::size_t>(s.hull.dims.y());
-    const Eigen::Vector3d x = s.hull.centre(static_cast<int>(i % nx), static_cast<int>((i / nx) % ny), static_cast<int>(i / (nx * ny)));
-    const double d = distance_to_surface(x);
-    const bool carved = photo.grid.value[i] < 0.5f;
-    carved_inside += carved && d < -1.5 * 0.02;
-    if (d > 0.04) {
-      ++phantom;
-      phantom_carved += carved;
-    }
-  }
-  EXPECT_EQ(carved_inside, 0);
-  ASSERT_GT(phantom, 0);
-  EXPECT_GT(phantom_carved, phantom / 2);
-  EXPECT_LT(surface_error(photo.grid), surface_error(s.hull));
-}
-
 // Voxels of the hull carved deeper than 1.5 voxels inside the true surface, and the share of the
 // phantom's voxels (more than 2 voxels outside it) carved.
 struct Carving {
@@ -159,7 +135,8 @@ Carving carving(const gv::VoxelGrid& hull, const gv::VoxelGrid& photo) {
   for (std::size_t i = 0; i < hull.value.size(); ++i) {
     if (hull.value[i] < 0.5f) continue;
     const auto nx = static_cast<std::size_t>(hull.dims.x()), ny = static_cast<std::size_t>(hull.dims.y());
-    const Eigen::Vector3d x = hull.centre(static_cast<int>(i % nx), static_cast<int>((i / nx) % ny), static_cast<int>(i / (nx * ny)));
+    const Eigen::Vector3d x =
+        hull.centre(static_cast<int>(i % nx), static_cast<int>((i / nx) % ny), static_cast<int>(i / (nx * ny)));
     const double d = distance_to_surface(x);
     const bool carved = photo.value[i] < 0.5f;
     out.inside += carved && d < -1.5 * hull.voxel;
@@ -167,6 +144,17 @@ Carving carving(const gv::VoxelGrid& hull, const gv::VoxelGrid& photo) {
   }
   out.phantom = static_cast<double>(phantom_carved) / static_cast<double>(phantom);
   return out;
+}
+
+TEST(PhotoHull, CarvesThePhantomBetweenTheBallsAndNothingInside) {
+  const Scene& s = scene();
+  gv::PhotoHull photo = gv::photo_hull(s.cameras, s.images, s.masks, s.hull, {});
+  EXPECT_TRUE(photo.converged);
+  EXPECT_GT(photo.carved, 0);
+  const Carving c = carving(s.hull, photo.grid);
+  EXPECT_EQ(c.inside, 0);
+  EXPECT_GT(c.phantom, 0.5);
+  EXPECT_LT(surface_error(photo.grid), surface_error(s.hull));
 }
 
 // Real cameras differ in gain: here by up to ±8 % per channel. At a fixed threshold the views of the

@@ -72,7 +72,8 @@ int main(int argc, char** argv) {
                  "Raise the threshold by this many times the pixels' standard deviation within each view")
       ->capture_default_str()->check(gv::non_negative);
   app.add_option("--relative", o.photo.relative,
-                 "Raise the threshold to at least this many times the median standard deviation on the visual hull's surface (0: off)")
+                 "Raise the threshold to at least this many times the median standard deviation on the visual "
+                 "hull's surface (0: off)")
       ->capture_default_str()->check(gv::non_negative);
   app.add_option("--min-views", o.photo.min_views, "Never carve a voxel seen by fewer cameras")
       ->capture_default_str()->check(gv::positive);

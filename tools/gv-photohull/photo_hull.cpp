@@ -506,7 +506,8 @@ PhotoHull photo_hull(const std::vector<Camera>& cameras, const std::vector<cv::M
       judged[k] = consistency(per_camera, eyes, k, voxel_centre(out.grid, v), normal[k]);
       stale[k] = 0;
     });
-    if (out.iterations == 0) out.threshold = std::max(options.threshold, options.relative * median_sigma(surface, id, judged, options));
+    if (out.iterations == 0)
+      out.threshold = std::max(options.threshold, options.relative * median_sigma(surface, id, judged, options));
     if (out.iterations == options.max_iterations) break;
     ++out.iterations;
     carved.clear();
