@@ -4,7 +4,7 @@
 // the mesh must cover the camera's mask (IoU) and its colours must match the photograph (PSNR over the
 // mask) better than one flat colour does. scripts/bench-reconstruction measures every camera; here three
 // are left out, and the floors sit just under what they give (Tsinghua IoU 0.971, PSNR 20.25 dB against
-// 11.58 flat; temple 0.825, 17.55 dB against 15.73).
+// 11.59 flat; temple 0.825, 17.55 dB against 15.76).
 #include "formats/capture.h"
 #include "libshared/surface_view.h"
 #include "tools/gv-hull/visual_hull.h"
@@ -16,6 +16,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 
@@ -48,7 +49,8 @@ Judged judge(const gv::Capture& capture, const gv::Mesh& mesh, const std::vector
     j.psnr += gv::masked_psnr(view, images[k], mask);
     // The same surface in the photograph's mean colour over the mask.
     const cv::Scalar mean = cv::mean(images[k], mask);
-    for (auto v : coloured.vertices()) coloured.set_color(v, gv::Mesh::Color(mean[2], mean[1], mean[0]));
+    auto byte = [&](int channel) { return static_cast<unsigned char>(std::lround(mean[channel])); };
+    for (auto v : coloured.vertices()) coloured.set_color(v, gv::Mesh::Color(byte(2), byte(1), byte(0)));
     j.flat_psnr += gv::masked_psnr(gv::render_mesh(camera, coloured), images[k], mask);
   }
   const double n = static_cast<double>(left_out.size());
