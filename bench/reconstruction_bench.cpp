@@ -77,50 +77,15 @@ int distance(const std::string& name, const std::string& mesh, const std::string
   return 0;
 }
 
-// The pixels whose centres the mesh covers in a camera: every triangle with all corners in front of
-// it, drawn straight between its projected corners (exact in the limit of small triangles).
-cv::Mat coverage(const gv::Camera& camera, const gv::MeshArrays& t) {
-  cv::Mat covered(camera.height, camera.width, CV_8U, cv::Scalar(0));
-  std::vector<Eigen::Vector2d> pixel(static_cast<std::size_t>(t.V.rows()));
-  std::vector<bool> front(pixel.size());
-  for (Eigen::Index i = 0; i < t.V.rows(); ++i) {
-    const Eigen::Vector3d X = t.V.row(i);
-    front[static_cast<std::size_t>(i)] = camera.in_front(X);
-    if (front[static_cast<std::size_t>(i)]) pixel[static_cast<std::size_t>(i)] = camera.project(X);
-  }
-  for (Eigen::Index f = 0; f < t.F.rows(); ++f) {
-    const auto i = static_cast<std::size_t>(t.F(f, 0)), j = static_cast<std::size_t>(t.F(f, 1)),
-               k = static_cast<std::size_t>(t.F(f, 2));
-    if (!front[i] || !front[j] || !front[k]) continue;
-    const Eigen::Vector2d a = pixel[i], b = pixel[j], c = pixel[k];
-    const double area = (b - a).x() * (c - a).y() - (b - a).y() * (c - a).x();
-    if (area == 0) continue;
-    const int x0 = std::max(0, static_cast<int>(std::ceil(std::min({a.x(), b.x(), c.x()}))));
-    const int x1 = std::min(camera.width - 1, static_cast<int>(std::floor(std::max({a.x(), b.x(), c.x()}))));
-    const int y0 = std::max(0, static_cast<int>(std::ceil(std::min({a.y(), b.y(), c.y()}))));
-    const int y1 = std::min(camera.height - 1, static_cast<int>(std::floor(std::max({a.y(), b.y(), c.y()}))));
-    const double s = area > 0 ? 1 : -1;
-    for (int y = y0; y <= y1; ++y)
-      for (int x = x0; x <= x1; ++x) {
-        const Eigen::Vector2d p(x, y);
-        auto edge = [&](const Eigen::Vector2d& u, const Eigen::Vector2d& v) {
-          return s * ((v - u).x() * (p - u).y() - (v - u).y() * (p - u).x());
-        };
-        if (edge(a, b) >= 0 && edge(b, c) >= 0 && edge(c, a) >= 0) covered.at<std::uint8_t>(y, x) = 255;
-      }
-  }
-  return covered;
-}
-
 int iou(const std::string& name, const std::string& dir, const std::string& motion, int frame,
         const std::string& mesh) {
   const gv::Capture capture(dir);
-  const gv::MeshArrays t = gv::bench::read_mesh_arrays(mesh);
+  const gv::Mesh surface = gv::read_mesh(mesh);
   const auto& cameras = capture.rig().cameras;
   std::vector<double> ratio(cameras.size());
   gv::parallel_for(cameras.size(), [&](std::size_t c) {
     const cv::Mat mask = capture.mask(motion, static_cast<int>(c), frame) >= 128;
-    const cv::Mat drawn = coverage(cameras[c], t);
+    const cv::Mat drawn = gv::render_mesh(cameras[c], surface).covered;
     const double both = cv::countNonZero(mask & drawn), either = cv::countNonZero(mask | drawn);
     ratio[c] = either > 0 ? both / either : 1;
   });
@@ -137,16 +102,22 @@ int colour(const std::string& name, const std::string& dir, const std::string& m
   const gv::Capture capture(dir);
   const auto& cameras = capture.rig().cameras;
   const std::vector<cv::Mat> images = capture.images(motion, frame), masks = capture.masks(motion, frame);
-  gv::Mesh mesh = gv::read_mesh(path);
+  const gv::Mesh mesh = gv::read_mesh(path);
+  // The mesh coloured by every camera but `left_out` (−1: by all of them).
+  auto coloured_without = [&](int left_out) {
+    gv::Mesh coloured = mesh;
+    std::vector<cv::Mat> others = images;
+    if (left_out >= 0) others[static_cast<std::size_t>(left_out)] = cv::Mat();
+    gv::colour_vertices(coloured, cameras, others);
+    return coloured;
+  };
+  const gv::Mesh by_all = coloured_without(-1);
   for (bool leave_out : {true, false}) {
     std::vector<double> psnr(cameras.size());
     // One camera at a time (colour_vertices runs its cameras in parallel itself).
     for (std::size_t c = 0; c < cameras.size(); ++c) {
-      std::vector<cv::Mat> others = images;
-      if (leave_out) others[c] = cv::Mat();
-      gv::Mesh coloured = mesh;
-      gv::colour_vertices(coloured, cameras, others);
-      const gv::SurfaceView view = gv::render_mesh(cameras[c], coloured);
+      const gv::SurfaceView view = leave_out ? gv::render_mesh(cameras[c], coloured_without(static_cast<int>(c)))
+                                             : gv::render_mesh(cameras[c], by_all);
       psnr[c] = gv::masked_psnr(view, images[c], masks[c] >= 128);
       if (leave_out && c == 0 && !picture.empty()) {
         cv::Mat seen;
