@@ -1,7 +1,7 @@
 #include "formats/geometry_video.h"
 
 #include "libshared/atomic_output.h"
-#include "libshared/cli.h"
+#include "libshared/context.h"
 #include "libshared/error.h"
 #include "libshared/geometry_image_normals.h"
 #include "libshared/octahedral.h"
@@ -38,15 +38,18 @@ std::string av_message(int code) {
   return text;
 }
 
-// Set when libav logs an error. The FFV1 decoder reports a slice whose CRC fails only in its log (and
-// conceals the damage), so the log is how a damaged frame is noticed.
-std::atomic<bool> libav_failed{false};
-
-void libav_log(void* context, int level, const char* format, va_list arguments) {
-  if (level <= AV_LOG_ERROR) libav_failed = true;
+// The FFV1 decoder reports a slice whose CRC fails only in its log (and conceals the damage), so the log
+// is how a damaged frame is noticed. Each reader's decoders point their `opaque` at that reader's flag:
+// videos decoded at the same time on other threads (gv-play loads a graph's clips in parallel) must not
+// see one another's errors.
+void libav_log(void* avclass, int level, const char* format, va_list arguments) {
+  if (level <= AV_LOG_ERROR && avclass && *static_cast<const AVClass**>(avclass) == avcodec_get_class()) {
+    if (auto* failed = static_cast<std::atomic<bool>*>(static_cast<AVCodecContext*>(avclass)->opaque))
+      *failed = true;
+  }
   // libav's own lines would break the one-line error rule; they are shown only with -vv.
-  if (common_options().verbose >= 2 && level <= AV_LOG_WARNING)
-    av_log_default_callback(context, level, format, arguments);
+  if (context().verbose >= 2 && level <= AV_LOG_WARNING)
+    av_log_default_callback(avclass, level, format, arguments);
 }
 
 void quiet_libav() { av_log_set_callback(libav_log); }
@@ -183,7 +186,7 @@ AVCodecContext* open_encoder(AVPixelFormat pixel_format, const GeometryVideoHead
   c->level = 3;
   c->slices = 4;
   c->thread_type = FF_THREAD_SLICE;
-  c->thread_count = static_cast<int>(common_options().threads);
+  c->thread_count = static_cast<int>(context().threads);
   av_opt_set_int(c->priv_data, "slicecrc", 1, 0);
   if (int e = avcodec_open2(c, codec, nullptr); e < 0) {
     avcodec_free_context(&c);
@@ -360,6 +363,7 @@ struct GeometryVideoReader::State {
   AVPacket* packet = nullptr;
   bool flushed = false;
   int delivered = 0;
+  std::atomic<bool> failed{false}; // set by libav_log for this reader's decoders
 
   ~State() {
     for (auto& q : queue)
@@ -404,12 +408,12 @@ struct GeometryVideoReader::State {
       int s = packet->stream_index;
       if (s == 0 || s == 1) {
         if (packet->flags & AV_PKT_FLAG_CORRUPT) throw damaged("corrupt packet");
-        libav_failed = false;
+        failed = false;
         int sent = avcodec_send_packet(decoder[s], packet);
         av_packet_unref(packet);
         if (sent < 0 && sent != AVERROR(EAGAIN)) throw damaged(av_message(sent));
         receive(s);
-        if (libav_failed) throw damaged("a slice fails its CRC");
+        if (failed) throw damaged("a slice fails its CRC");
       } else {
         av_packet_unref(packet);
       }
@@ -428,7 +432,8 @@ GeometryVideoReader::GeometryVideoReader(const std::string& path) : state_(std::
     avcodec_parameters_to_context(s.decoder[k], s.demuxer.format->streams[k]->codecpar);
     s.decoder[k]->err_recognition = AV_EF_CRCCHECK | AV_EF_EXPLODE | AV_EF_BITSTREAM;
     s.decoder[k]->thread_type = FF_THREAD_SLICE;
-    s.decoder[k]->thread_count = static_cast<int>(common_options().threads);
+    s.decoder[k]->thread_count = static_cast<int>(context().threads);
+    s.decoder[k]->opaque = &s.failed;
     if (int e = avcodec_open2(s.decoder[k], codec, nullptr); e < 0)
       throw Error(path, "damaged stream header (" + av_message(e) + ")");
   }

@@ -2,7 +2,7 @@
 #include "formats/png.h"
 
 #include "libshared/atomic_output.h"
-#include "libshared/cli.h"
+#include "libshared/context.h"
 #include "libshared/error.h"
 
 #include <Eigen/Dense>

@@ -2,7 +2,7 @@
 
 #include "formats/file_kind.h"
 #include "libshared/atomic_output.h"
-#include "libshared/cli.h"
+#include "libshared/context.h"
 #include "libshared/error.h"
 
 #include <openvdb/io/File.h>

@@ -2,6 +2,7 @@ add_library(gv_shared STATIC
   atomic_output.cpp
   camera.cpp
   cli.cpp
+  context.cpp
   error.cpp
   geometry_image_normals.cpp
   mesh_topology.cpp

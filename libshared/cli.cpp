@@ -12,11 +12,7 @@
 namespace gv {
 namespace {
 
-std::string g_tool = "gv";
-std::string g_provenance = "gv " GV_VERSION;
-CommonOptions g_common;
-
-void print_error(const std::string& message) { std::cerr << g_tool << ": " << message << "\n"; }
+void print_error(const std::string& message) { std::cerr << tool_name() << ": " << message << "\n"; }
 
 } // namespace
 
@@ -33,20 +29,10 @@ const CLI::Validator non_negative(
     },
     "NON-NEGATIVE");
 
-const std::string& tool_name() { return g_tool; }
-const std::string& provenance() { return g_provenance; }
-const CommonOptions& common_options() { return g_common; }
-
-void warn(const std::string& message) {
-  if (!g_common.quiet) std::cerr << g_tool << ": warning: " << message << "\n";
-}
-
-void note(const std::string& message, int level) {
-  if (g_common.verbose >= level) std::cerr << g_tool << ": " << message << "\n";
-}
-
 Cli::Cli(std::string name, std::string description) : app_(std::move(description), name) {
-  g_tool = name;
+  Context c = context();
+  c.tool = name;
+  set_context(std::move(c));
   app_.set_version_flag("--version", name + " " GV_VERSION);
   app_.add_flag("-q,--quiet", common_.quiet, "No warnings and no progress on stderr");
   app_.add_flag("-v,--verbose", common_.verbose, "Notes on stderr (-vv for more)");
@@ -56,8 +42,10 @@ Cli::Cli(std::string name, std::string description) : app_(std::move(description
 }
 
 int Cli::run(int argc, char** argv, const std::function<int()>& body) {
-  g_provenance = g_tool + " " GV_VERSION;
-  for (int i = 1; i < argc; ++i) g_provenance += std::string(" ") + argv[i];
+  Context c = context();
+  c.provenance = c.tool + " " GV_VERSION;
+  for (int i = 1; i < argc; ++i) c.provenance += std::string(" ") + argv[i];
+  set_context(c);
   try {
     app_.parse(argc, argv);
   } catch (const CLI::CallForHelp&) {
@@ -67,13 +55,16 @@ int Cli::run(int argc, char** argv, const std::function<int()>& body) {
     std::cout << app_.help("", CLI::AppFormatMode::All);
     return 0;
   } catch (const CLI::CallForVersion&) {
-    std::cout << g_tool << " " GV_VERSION << "\n";
+    std::cout << tool_name() << " " GV_VERSION << "\n";
     return 0;
   } catch (const CLI::ParseError& e) {
-    print_error(std::string(e.what()) + " (see " + g_tool + " --help)");
+    print_error(std::string(e.what()) + " (see " + tool_name() + " --help)");
     return 2;
   }
-  g_common = common_;
+  c.threads = common_.threads;
+  c.verbose = common_.verbose;
+  c.quiet = common_.quiet;
+  set_context(std::move(c));
   try {
     Timer total("total");
     int status = body();

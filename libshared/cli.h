@@ -1,7 +1,8 @@
 #pragma once
 // The conventions every gv tool shares, in one place: the common options (-h/--help, --version, -q, -v,
 // --threads, --stats), one-line errors "gv-x: FILE: reason", exit codes 0 / 1 / 2 (CLI11's own codes are
-// mapped to 2), and the --stats JSON written atomically when the tool is done.
+// mapped to 2), and the --stats JSON written atomically when the tool is done. Cli::run puts the common
+// options into the Context (libshared/context.h) that library code reads.
 //
 //   int main(int argc, char** argv) {
 //     gv::Cli cli("gv-info", "describe gv files");
@@ -9,6 +10,8 @@
 //     cli.app().add_option("FILE", o.files, "...")->required();
 //     return cli.run(argc, argv, [&] { return describe(o); });
 //   }
+#include "libshared/context.h"
+
 #include <CLI/CLI.hpp>
 
 #include <functional>
@@ -41,16 +44,5 @@ private:
 // Option checks with plain messages ("--voxel: must be positive"), for CLI11's ->check().
 extern const CLI::Validator positive;     // > 0
 extern const CLI::Validator non_negative; // >= 0
-
-// The running tool's name ("gv-info"), for messages.
-const std::string& tool_name();
-// "gv-info 0.1.0 ARGS...": what made a file, for its header. No date, no host: outputs stay byte-stable.
-const std::string& provenance();
-const CommonOptions& common_options();
-
-// "gv-x: warning: MESSAGE" on stderr unless -q.
-void warn(const std::string& message);
-// "gv-x: MESSAGE" on stderr with -v (level 1) or -vv (level 2).
-void note(const std::string& message, int level = 1);
 
 } // namespace gv

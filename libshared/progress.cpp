@@ -1,6 +1,6 @@
 #include "libshared/progress.h"
 
-#include "libshared/cli.h"
+#include "libshared/context.h"
 
 #include <cstdio>
 #include <unistd.h>
@@ -8,7 +8,7 @@
 namespace gv {
 
 Progress::Progress(std::string what, std::size_t total)
-    : what_(std::move(what)), total_(total), enabled_(::isatty(2) && !common_options().quiet && total > 0) {}
+    : what_(std::move(what)), total_(total), enabled_(::isatty(2) && !context().quiet && total > 0) {}
 
 Progress::~Progress() {
   if (enabled_ && shown_percent_ >= 0) std::fprintf(stderr, "\r\033[K");

@@ -9,6 +9,8 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <thread>
+#include <vector>
 
 namespace fs = std::filesystem;
 
@@ -215,6 +217,35 @@ TEST_F(GeometryVideoFile, BadFiles) {
     for (std::size_t k = 0; k < 16; ++k) damaged[at_byte + k] = static_cast<char>(damaged[at_byte + k] ^ 0x5a);
     write_bytes(at("damaged.avi"), damaged);
     EXPECT_NE(error_of(at("damaged.avi")), "") << where;
+  }
+}
+
+// A damaged video decoded beside sound ones, on other threads: only the damaged one fails. (The CRC
+// failures come through libav's log, which is one for the whole process.)
+TEST_F(GeometryVideoFile, DamageIsBlamedOnItsOwnVideoWhenOthersDecodeAtTheSameTime) {
+  encode(at("sound.avi"), 65, 12, false);
+  std::string bytes = read_bytes(at("sound.avi"));
+  std::size_t movi = bytes.find("movi"), index = bytes.rfind("idx1");
+  for (std::size_t k = 0; k < 24; ++k) bytes[movi + (index - movi) / 3 + k] ^= 0x5a;
+  write_bytes(at("damaged.avi"), bytes);
+  for (int round = 0; round < 20; ++round) {
+    std::vector<std::string> errors(8);
+    std::vector<std::thread> threads;
+    for (std::size_t i = 0; i < errors.size(); ++i)
+      threads.emplace_back([&, i] {
+        std::string path = at(i == 0 ? "damaged.avi" : "sound.avi");
+        try {
+          gv::GeometryVideoReader reader(path);
+          gv::GeometryImage g;
+          while (reader.read(g)) {
+          }
+        } catch (const gv::Error& e) {
+          errors[i] = e.what();
+        }
+      });
+    for (auto& t : threads) t.join();
+    EXPECT_NE(errors[0], "") << "round " << round;
+    for (std::size_t i = 1; i < errors.size(); ++i) EXPECT_EQ(errors[i], "") << "round " << round;
   }
 }
 

@@ -1,6 +1,6 @@
 #include "tools/gv-diff/diff.h"
 
-#include "libshared/cli.h"
+#include "libshared/context.h"
 
 #include <gtest/gtest.h>
 
@@ -119,19 +119,13 @@ TEST(DiffMeshes, ComparesTheSphereProperty) {
 }
 
 TEST(DiffMeshes, FiguresDoNotDependOnTheThreadCount) {
-  auto run = [](const char* threads) {
-    gv::Cli cli("gv-diff", "test");
-    std::vector<std::string> args = {"gv-diff", "--threads", threads};
-    std::vector<char*> argv;
-    for (auto& a : args) argv.push_back(a.data());
-    std::string dump;
-    cli.run(static_cast<int>(argv.size()), argv.data(), [&] {
-      dump = gv::diff_meshes(cube(1, 6), cube(1.01, 5), {}).figures.dump();
-      return 0;
-    });
-    return dump;
+  auto run = [](unsigned threads) {
+    gv::Context c;
+    c.threads = threads;
+    gv::ScopedContext scope(c);
+    return gv::diff_meshes(cube(1, 6), cube(1.01, 5), {}).figures.dump();
   };
-  EXPECT_EQ(run("1"), run("3"));
+  EXPECT_EQ(run(1), run(3));
 }
 
 TEST(PrintResult, KeyValueLinesAndJson) {

@@ -35,5 +35,5 @@ TEST(Cli, ErrorIsOneLineWithToolAndFile) {
 TEST(Cli, ProvenanceHasArgumentsButNoTime) {
   run({"gv-test", "x", "--threads", "2"}, [] { return 0; });
   EXPECT_EQ(gv::provenance(), "gv-test 0.1.0 x --threads 2");
-  EXPECT_EQ(gv::common_options().threads, 2u);
+  EXPECT_EQ(gv::context().threads, 2u);
 }

@@ -3,7 +3,7 @@
 #include "formats/capture.h"
 #include "formats/png.h"
 #include "formats/rig.h"
-#include "libshared/cli.h"
+#include "libshared/context.h"
 #include "libshared/error.h"
 
 #include <opencv2/imgcodecs.hpp>

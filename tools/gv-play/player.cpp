@@ -2,7 +2,7 @@
 
 #include "formats/rig.h"
 #include "libshared/atomic_output.h"
-#include "libshared/cli.h"
+#include "libshared/context.h"
 #include "libshared/error.h"
 #include "libshared/stats.h"
 #include "tools/gv-play/content.h"

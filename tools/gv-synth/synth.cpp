@@ -3,7 +3,7 @@
 #include "formats/capture.h"
 #include "formats/mesh.h"
 #include "formats/rig.h"
-#include "libshared/cli.h"
+#include "libshared/context.h"
 #include "libshared/error.h"
 #include "libshared/parallel_for.h"
 #include "libshared/progress.h"

@@ -2,7 +2,7 @@
 
 #include "formats/geometry_image.h"
 #include "formats/geometry_video.h"
-#include "libshared/cli.h"
+#include "libshared/context.h"
 #include "libshared/error.h"
 #include "libshared/progress.h"
 #include "libshared/stats.h"
