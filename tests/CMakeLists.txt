@@ -9,3 +9,17 @@ foreach(f ${gv_unit_dirs})
     add_subdirectory(${d})
   endif()
 endforeach()
+
+# Every program the tests and scripts call is built or installed by scripts/setup; and the check itself
+# notices a program that is not (a case calling one that no package here provides).
+add_test(NAME check-commands COMMAND ${PROJECT_SOURCE_DIR}/tests/check-commands ${PROJECT_SOURCE_DIR}
+  ${PROJECT_BINARY_DIR}/bin)
+add_test(NAME check-commands/notices-a-missing-program COMMAND bash -c [=[
+  set -eu; tree=$(mktemp -d); trap 'rm -rf "$tree"' EXIT
+  mkdir -p "$tree/scripts" "$tree/tests/gv-x/case" "$tree/tests/golden"
+  cp "$0/tests/check-commands" "$0/tests/command-words.awk" "$tree/tests/"
+  printf 'packages=(\n  coreutils\n)\n' > "$tree/scripts/setup"; touch "$tree/tests/golden/lib.sh"
+  printf 'sort in | no-such-program-gv --x\n' > "$tree/tests/gv-x/case/cmd"
+  if out=$("$tree/tests/check-commands" "$tree" "$1"); then echo "passed: $out"; exit 1; fi
+  echo "$out"; [ "$out" = "tests/gv-x/case/cmd: calls no-such-program-gv, which is neither built nor installed here" ]
+  ]=] ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/bin)
