@@ -167,6 +167,7 @@ Camera read_camera(const cv::FileNode& node, int i, const std::string& file) {
   c.dist = read_matrix<5, 1>(node, "dist", file, who);
   c.R = read_matrix<3, 3>(node, "R", file, who);
   c.t = read_matrix<3, 1>(node, "t", file, who);
+  orthonormalise_rotation(c, file);
   check_camera(c, file);
   return c;
 }
@@ -245,6 +246,21 @@ int Rig::index(const std::string& name, const std::string& file) const {
   throw Error(file, "no camera named " + name);
 }
 
+// Real calibrations print rotations to six or seven digits (|RᵀR − I| of 1e-5 to 1e-4 is normal): a
+// matrix that is a rotation to within 1e-2 is replaced by the nearest rotation (U·Vᵀ of its SVD), with a
+// note; one that is off by more, or mirrors, is no rotation at all and check_camera refuses it. Matrices
+// already within 1e-5 are kept as they are, so the rigs gv writes read back bit for bit.
+void orthonormalise_rotation(Camera& c, const std::string& file) {
+  if (!c.R.allFinite()) return;
+  const double off = (c.R.transpose() * c.R - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff();
+  if (off <= 1e-5 || off > 1e-2 || c.R.determinant() <= 0) return;
+  Eigen::JacobiSVD<Eigen::Matrix3d> svd(c.R, Eigen::ComputeFullU | Eigen::ComputeFullV);
+  c.R = svd.matrixU() * svd.matrixV().transpose();
+  std::ostringstream what;
+  what << file << ": camera " << c.name << ": R made orthonormal (max |RᵀR − I| was " << off << ")";
+  note(what.str());
+}
+
 void check_camera(const Camera& c, const std::string& file) {
   const std::string who = "camera " + (c.name.empty() ? std::string("(unnamed)") : c.name) + ": ";
   if (c.name.empty()) throw Error(file, who + "empty name");
@@ -262,7 +278,7 @@ void check_camera(const Camera& c, const std::string& file) {
   if (!c.dist.allFinite()) throw Error(file, who + "dist is not finite");
   if (!c.R.allFinite()) throw Error(file, who + "R is not finite");
   // Calibrations printed with 6 decimals (the Tsinghua dome's) or from single precision (Middlebury's)
-  // are rotations only to about 2e-6; a wrong matrix is off by far more.
+  // are rotations only to about 2e-6; readers make those off by more orthonormal first.
   const double off = (c.R.transpose() * c.R - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff();
   if (off > 1e-5 || c.R.determinant() < 0) {
     std::ostringstream why;
@@ -361,6 +377,7 @@ Rig read_middlebury_par(const std::string& path) {
     c.R = in.matrix<3, 3>("camera " + c.name + " R");
     c.t = in.matrix<3, 1>("camera " + c.name + " t");
     size_from_images(c, dir, {image}, 640, 480);
+    orthonormalise_rotation(c, path);
     check_camera(c, path);
     rig.cameras.push_back(c);
   }
@@ -393,12 +410,14 @@ Rig read_tsinghua_calib(const std::string& path) {
     const fs::path folder = dir / "images";
     std::error_code ec;
     if (fs::is_directory(folder, ec)) {
-      const std::regex own(".*_" + std::to_string(index) + "_.*\\.png");
+      // WD2_7_00020.png, or WD2_7.png and 7.png in sets of one frame; any case.
+      const std::regex own("(.*_)?" + std::to_string(index) + "(_[^_]*)?\\.png", std::regex::icase);
       for (const auto& e : fs::directory_iterator(folder, ec))
         if (std::regex_match(e.path().filename().string(), own)) images.push_back(e.path().filename().string());
       std::sort(images.begin(), images.end());
     }
     size_from_images(c, dir, images, 1024, 768);
+    orthonormalise_rotation(c, path);
     check_camera(c, path);
     rig.cameras.push_back(c);
   }

@@ -172,6 +172,33 @@ TEST(Rig, BadValues) {
   expect_bad(edited("floor: -8.9000000000000004e+00", "floor: low"), "floor is not a number");
 }
 
+// A rotation printed to four decimals, as real calibration files print them, is off by ~1e-4: it is
+// read as the nearest rotation, not refused; and the Middlebury reader does the same.
+TEST(Rig, RotationsPrintedToFewDigitsAreMadeOrthonormal) {
+  const gv::Rig rig = sample_rig();
+  const Eigen::Matrix3d& R = rig.cameras[0].R;
+  const std::string yaml = edited("name: cam2", "name: cam2");
+  const size_t data_at = yaml.find("data: [ ", yaml.find("R: !!opencv-matrix")) + 8;
+  const size_t close = yaml.find(']', data_at);
+  std::ostringstream rounded;
+  rounded << std::fixed;
+  rounded.precision(4);
+  for (int i = 0; i < 9; ++i) rounded << R(i / 3, i % 3) << (i < 8 ? ", " : " ");
+  Temp temp;
+  const fs::path file = temp.file("cameras.yaml", yaml.substr(0, data_at) + rounded.str() + yaml.substr(close));
+  const gv::Rig read = gv::read_rig(file.string());
+  const Eigen::Matrix3d& Q = read.cameras[0].R;
+  EXPECT_LT((Q.transpose() * Q - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff(), 1e-12);
+  EXPECT_NEAR(Q.determinant(), 1, 1e-12);
+  EXPECT_LT((Q - R).cwiseAbs().maxCoeff(), 1e-4);
+  EXPECT_EQ(read.cameras[1].R, rig.cameras[1].R) << "a rotation to 1e-5 is kept bit for bit";
+
+  const std::string par = "1\na.png 800 0 320 0 800 240 0 0 1 0.7071 -0.7071 0 0.7071 0.7071 0 0 0 1 0 0 1\n";
+  const gv::Rig middlebury = gv::read_middlebury_par(temp.file("a_par.txt", par).string());
+  const Eigen::Matrix3d& M = middlebury.cameras[0].R;
+  EXPECT_LT((M.transpose() * M - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff(), 1e-12);
+}
+
 TEST(Rig, BadFiles) {
   Temp tmp;
   expect_bad("", "empty file");

@@ -20,25 +20,46 @@ namespace fs = std::filesystem;
 namespace gv {
 namespace {
 
-// The files of a folder whose names match a pattern, in the order of the number its first group holds.
-std::vector<fs::path> numbered(const fs::path& folder, const std::regex& pattern) {
+// A way a data set names one camera's frames: a folder and a file-name pattern, matched without regard
+// to case (CalibParams beside calibParams, .PNG beside .png); its first group, when the pattern has one
+// and it matched, is the frame number. `shown` is the pattern as a person reads it, for messages.
+struct Naming {
+  std::string folder, pattern, shown;
+};
+
+// The files of a folder that one naming matches, in the order of their frame numbers (a name without one
+// is frame 0, for sets of a single frame).
+std::vector<fs::path> numbered(const fs::path& folder, const Naming& naming) {
+  const std::regex pattern(naming.pattern, std::regex::icase);
   std::map<long, fs::path> found;
   std::error_code ec;
   if (!fs::is_directory(folder, ec)) return {};
   for (const auto& entry : fs::directory_iterator(folder, ec)) {
     std::smatch m;
     const std::string name = entry.path().filename().string();
-    if (std::regex_match(name, m, pattern)) found[std::stol(m[1])] = entry.path();
+    if (std::regex_match(name, m, pattern)) found[m.size() > 1 && m[1].matched ? std::stol(m[1]) : 0] = entry.path();
   }
   std::vector<fs::path> files;
   for (auto& [frame, path] : found) files.push_back(path);
   return files;
 }
 
-// One camera's frames, in order: images and masks (either may be absent from a data set).
+// One camera's frames, in order: images and masks (either may be absent from a data set), and the names
+// looked for, for the message when there are none.
 struct Frames {
   std::vector<fs::path> images, masks;
+  std::vector<std::string> looked_for;
 };
+
+// The files of the first naming that finds any: the numbered frames of a sequence, else the one image of a
+// set that names images by camera alone.
+std::vector<fs::path> first_found(const fs::path& dir, const std::vector<Naming>& namings, Frames& frames) {
+  for (const Naming& n : namings) {
+    frames.looked_for.push_back(n.folder == "." ? n.shown : n.folder + "/" + n.shown);
+    if (auto files = numbered(dir / n.folder, n); !files.empty()) return files;
+  }
+  return {};
+}
 
 // The number in a converted camera's name: 7 for "cam07".
 int camera_number(const Camera& c) { return std::stoi(c.name.substr(3)); }
@@ -47,24 +68,27 @@ std::vector<Frames> find_frames(const Dataset& set, const fs::path& dir, const R
   std::vector<Frames> frames(rig.cameras.size());
   for (size_t i = 0; i < rig.cameras.size(); ++i) {
     const Camera& c = rig.cameras[i];
+    Frames& f = frames[i];
     switch (set.layout) {
     case DatasetLayout::middlebury:
-      for (const fs::path& p : {dir / "images" / (c.name + ".png"), dir / (c.name + ".png")})
-        if (fs::is_regular_file(p)) {
-          frames[i].images = {p};
-          break;
-        }
+      f.images = first_found(dir, {{"images", c.name + "\\.png", c.name + ".png"}, {".", c.name + "\\.png", c.name + ".png"}}, f);
       break;
     case DatasetLayout::tsinghua: {
+      // WD2_7_00020.png, else WD2_7.png or 7.png; the prefix of a frame-less name holds no '_', so that
+      // camera 1's frame 20 (WD2_1_20.png) is never taken for camera 20.
       const std::string n = std::to_string(camera_number(c));
-      frames[i].images = numbered(dir / "images", std::regex(".*_" + n + "_([0-9]+)\\.png"));
-      frames[i].masks = numbered(dir / "silhouettes", std::regex(".*_" + n + "_([0-9]+)_segmented\\.png"));
+      f.images = first_found(dir, {{"images", ".*_" + n + "_([0-9]+)\\.png", "*_" + n + "_<frame>.png"},
+                                   {"images", "(?:[A-Za-z][^_]*_)?" + n + "\\.png", "*_" + n + ".png"}}, f);
+      f.masks = first_found(dir, {{"silhouettes", ".*_" + n + "_([0-9]+)_segmented\\.png", "*_" + n + "_<frame>_segmented.png"},
+                                  {"silhouettes", "(?:[A-Za-z][^_]*_)?" + n + "_segmented\\.png", "*_" + n + "_segmented.png"}}, f);
       break;
     }
-    case DatasetLayout::mit:
-      frames[i].masks = numbered(dir / "silhouettes",
-                                 std::regex("Silhouette" + std::to_string(camera_number(c)) + "_([0-9]+)\\.png"));
+    case DatasetLayout::mit: {
+      const std::string n = std::to_string(camera_number(c));
+      f.masks = first_found(dir, {{"silhouettes", "Silhouette" + n + "_([0-9]+)\\.png", "Silhouette" + n + "_<frame>.png"},
+                                  {"silhouettes", "Silhouette" + n + "\\.png", "Silhouette" + n + ".png"}}, f);
       break;
+    }
     }
   }
   return frames;
@@ -76,7 +100,11 @@ int check_frames(const std::vector<Frames>& frames, const Rig& rig, const fs::pa
   const size_t n = count(frames[0]);
   for (size_t i = 0; i < frames.size(); ++i) {
     const std::string who = "camera " + rig.cameras[i].name;
-    if (count(frames[i]) == 0) throw Error(dir.string(), who + ": no image or silhouette");
+    if (count(frames[i]) == 0) {
+      std::string looked;
+      for (const std::string& l : frames[i].looked_for) looked += (looked.empty() ? "" : ", ") + l;
+      throw Error(dir.string(), who + ": no image or silhouette (looked for " + looked + ")");
+    }
     if (count(frames[i]) != n || (!frames[i].images.empty() && frames[i].images.size() != n) ||
         (!frames[i].masks.empty() && frames[i].masks.size() != n))
       throw Error(dir.string(), who + ": " + std::to_string(frames[i].images.size()) + " images and " +
@@ -143,17 +171,25 @@ Dataset detect_dataset(const fs::path& dir) {
   if (!fs::exists(dir, ec)) throw Error(dir.string(), "no such folder");
   if (!fs::is_directory(dir, ec)) throw Error(dir.string(), "not a folder");
   std::vector<Dataset> found;
+  // Names differ in case between copies of the same set (calibParamsI.txt, CalibParamsI.txt).
+  const auto lower = [](std::string text) {
+    std::transform(text.begin(), text.end(), text.begin(), [](unsigned char ch) { return std::tolower(ch); });
+    return text;
+  };
   for (const auto& entry : fs::directory_iterator(dir, ec)) {
-    const std::string name = entry.path().filename().string();
+    const std::string name = lower(entry.path().filename().string());
     if (!entry.is_regular_file(ec)) continue;
     if (name.ends_with("_par.txt")) found.push_back({DatasetLayout::middlebury, entry.path(), "static"});
-    if (name.starts_with("calibParams") && name.ends_with(".txt"))
+    if (name.starts_with("calibparams") && name.ends_with(".txt"))
       found.push_back({DatasetLayout::tsinghua, entry.path(), "static"});
   }
-  if (fs::is_regular_file(dir / "calibration" / "Camera1.Pmat.cal", ec))
-    found.push_back({DatasetLayout::mit, dir / "calibration", "crane"});
+  for (const auto& entry : fs::directory_iterator(dir, ec))
+    if (lower(entry.path().filename().string()) == "calibration" && entry.is_directory(ec) &&
+        fs::is_regular_file(entry.path() / "Camera1.Pmat.cal", ec))
+      found.push_back({DatasetLayout::mit, entry.path(), "crane"});
   if (found.empty())
-    throw Error(dir.string(), "unknown layout: no *_par.txt, calibParams*.txt or calibration/Camera1.Pmat.cal");
+    throw Error(dir.string(), "unknown layout: no *_par.txt (Middlebury), calibParams*.txt (Tsinghua) or "
+                                      "calibration/Camera1.Pmat.cal (MIT), in any case");
   if (found.size() > 1)
     throw Error(dir.string(), "ambiguous layout: " + found[0].calibration.filename().string() + " and " +
                                   found[1].calibration.filename().string());
