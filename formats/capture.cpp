@@ -17,7 +17,6 @@ extern "C" {
 
 #include <algorithm>
 #include <cstdint>
-#include <exception>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -355,20 +354,13 @@ cv::Mat Capture::mask(const std::string& motion, int camera, int frame) const {
 
 namespace {
 
-// read(c) for every camera c but `skip`, in parallel; the first camera's error, if any, is rethrown.
+// read(c) for every camera c but `skip`, in parallel; of several bad cameras, the first one's error is
+// rethrown whatever the timing (parallel_for's rule).
 template <class Read> std::vector<cv::Mat> every_camera(std::size_t cameras, int skip, Read read) {
   std::vector<cv::Mat> out(cameras);
-  std::vector<std::exception_ptr> failed(cameras);
   parallel_for(cameras, [&](std::size_t c) {
-    if (static_cast<int>(c) == skip) return;
-    try {
-      out[c] = read(static_cast<int>(c));
-    } catch (...) {
-      failed[c] = std::current_exception();
-    }
+    if (static_cast<int>(c) != skip) out[c] = read(static_cast<int>(c));
   });
-  for (const auto& e : failed)
-    if (e) std::rethrow_exception(e);
   return out;
 }
 

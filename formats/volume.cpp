@@ -218,6 +218,13 @@ void write_volume(const Volume& volume, const std::string& path) {
   } catch (const std::exception& e) {
     throw Error(path, std::string("cannot write: ") + e.what());
   }
+  // OpenVDB's stream does not report a failed write (a full disk, a file-size limit): the file it leaves
+  // is short, which its own table of contents shows.
+  try {
+    check_file(output.temp_path().string());
+  } catch (const Error&) {
+    throw Error(path, "cannot write: the file came out short (no space left, or a file-size limit)");
+  }
   stabilize_uuid(output.temp_path().string(), path);
   output.commit();
 }

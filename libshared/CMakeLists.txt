@@ -5,6 +5,7 @@ add_library(gv_shared STATIC
   context.cpp
   error.cpp
   geometry_image_normals.cpp
+  memory_check.cpp
   mesh_topology.cpp
   octahedral.cpp
   point_mesh_distance.cpp

@@ -2,10 +2,43 @@
 
 #include "libshared/error.h"
 
-#include <system_error>
+#include <signal.h>
 #include <unistd.h>
 
+#include <atomic>
+#include <cerrno>
+#include <system_error>
+
 namespace gv {
+namespace {
+
+// "HOST-PID-N": no two outputs being written share a temporary name, whether in one process (threads),
+// in processes that make -j runs at once, or on the hosts of a cluster that share a folder.
+std::string writer_id() {
+  static std::atomic<unsigned> next{0};
+  char host[256] = "host";
+  ::gethostname(host, sizeof host - 1);
+  return std::string(host) + "-" + std::to_string(::getpid()) + "-" + std::to_string(next++);
+}
+
+// A process killed while writing (SIGKILL, a power cut) leaves its temporary file behind, never the
+// output. The next writer of the same output removes those of this host's processes that no longer run.
+void remove_stale_temporaries(const std::filesystem::path& dir, const std::string& prefix, const std::string& suffix) {
+  char host[256] = "host";
+  ::gethostname(host, sizeof host - 1);
+  const std::string own = prefix + host + "-";
+  std::error_code ec;
+  for (const auto& entry : std::filesystem::directory_iterator(dir.empty() ? "." : dir, ec)) {
+    const std::string name = entry.path().filename().string();
+    if (!name.starts_with(own) || !name.ends_with(suffix)) continue;
+    const std::string rest = name.substr(own.size());
+    const long pid = std::strtol(rest.c_str(), nullptr, 10);
+    if (pid > 0 && ::kill(static_cast<pid_t>(pid), 0) != 0 && errno == ESRCH)
+      std::filesystem::remove(entry.path(), ec);
+  }
+}
+
+} // namespace
 
 AtomicOutput::AtomicOutput(std::filesystem::path path) : path_(std::move(path)) {
   if (path_.empty()) throw Error("", "empty output path");
@@ -13,8 +46,9 @@ AtomicOutput::AtomicOutput(std::filesystem::path path) : path_(std::move(path)) 
   if (!dir.empty() && !std::filesystem::is_directory(dir))
     throw Error(path_.string(), "folder " + dir.string() + " does not exist");
   if (std::filesystem::is_directory(path_)) throw Error(path_.string(), "is a folder");
-  temp_ = dir / ("." + path_.stem().string() + ".tmp" + std::to_string(::getpid()) +
-                 path_.extension().string());
+  const std::string prefix = "." + path_.stem().string() + ".tmp-", suffix = path_.extension().string();
+  remove_stale_temporaries(dir, prefix, suffix);
+  temp_ = dir / (prefix + writer_id() + suffix);
 }
 
 AtomicOutput::~AtomicOutput() {

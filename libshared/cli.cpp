@@ -3,6 +3,7 @@
 #include "libshared/error.h"
 #include "libshared/stats.h"
 
+#include <csignal>
 #include <iostream>
 
 #ifndef GV_VERSION
@@ -42,6 +43,9 @@ Cli::Cli(std::string name, std::string description) : app_(std::move(description
 }
 
 int Cli::run(int argc, char** argv, const std::function<int()>& body) {
+  // A file-size limit (ulimit -f) then fails a write with EFBIG, which the writer reports in one line and
+  // cleans up after, instead of killing the process with a partial temporary file left behind.
+  std::signal(SIGXFSZ, SIG_IGN);
   Context c = context();
   c.provenance = c.tool + " " GV_VERSION;
   for (int i = 1; i < argc; ++i) c.provenance += std::string(" ") + argv[i];

@@ -1,6 +1,7 @@
 #include "tools/gv-hull/visual_hull.h"
 
 #include "libshared/error.h"
+#include "libshared/memory_check.h"
 #include "libshared/parallel_for.h"
 #include "libshared/populated.h"
 
@@ -309,8 +310,13 @@ VoxelGrid carve(const Carver& carver, const Eigen::AlignedBox3d& box, double vox
   // Centre the grid on the box, so that a box that is not a multiple of the voxel loses nothing.
   grid.origin = box.center() - 0.5 * voxel * (grid.dims.cast<double>() - Eigen::Vector3d::Ones());
   double cells = static_cast<double>(grid.dims.x()) * grid.dims.y() * grid.dims.z();
+  // The dense occupancy (a float a voxel) and the volume written from it, which holds at most as much.
+  check_memory(2.0 * sizeof(float) * cells,
+               "the box's " + std::to_string(grid.dims.x()) + "×" + std::to_string(grid.dims.y()) + "×" +
+                   std::to_string(grid.dims.z()) + " voxels",
+               "choose a larger --voxel or a smaller --box");
   if (cells > 2e9) throw UsageError("the box holds " + std::to_string(static_cast<long>(cells)) +
-                                    " voxels: choose a larger --voxel or a smaller --box");
+                                    " voxels, more than 2e9: choose a larger --voxel or a smaller --box");
   assign_populated(grid.value, static_cast<std::size_t>(cells), 0.0f);
   Eigen::Vector3i blocks = (grid.dims.array() + kBlock - 1) / kBlock;
   const std::size_t n = static_cast<std::size_t>(blocks.x()) * blocks.y() * blocks.z();
