@@ -1,4 +1,5 @@
 #include "formats/capture.h"
+#include "formats/frame_image.h"
 #include "formats/png.h"
 
 #include "libshared/error.h"
@@ -311,10 +312,24 @@ int Capture::frame_count(const std::string& motion) const {
     if (!fs::is_directory(folder, ec))
       throw Error((dir_ / motion).string(), "no frames, video or masks of camera " + rig_.cameras[0].name);
   }
-  int count = 0;
-  while (fs::exists(folder / (frame_name(count) + ".png"), ec)) ++count;
-  if (count == 0) throw Error(folder.string(), "no frame " + frame_name(0) + ".png");
+  const fs::path first = frame_file(folder, 0);
+  if (first.empty()) throw Error(folder.string(), "no frame " + frame_name(0) + ".png (or .jpg, .tif, .dpx, .exr)");
+  const std::string extension = first.extension().string();
+  int count = 1;
+  while (fs::exists(folder / (frame_name(count) + extension), ec)) ++count;
   return count;
+}
+
+fs::path Capture::frame_file(const fs::path& folder, int frame) {
+  std::error_code ec;
+  const fs::path png = folder / (frame_name(frame) + ".png");
+  if (fs::exists(png, ec)) return png;
+  for (const char* extension : {".jpg", ".jpeg", ".tif", ".tiff", ".dpx", ".exr", ".JPG", ".JPEG", ".TIF", ".TIFF",
+                                ".DPX", ".EXR", ".PNG"}) {
+    const fs::path path = folder / (frame_name(frame) + extension);
+    if (fs::exists(path, ec)) return path;
+  }
+  return {};
 }
 
 fs::path Capture::image_path(const std::string& motion, int camera, int frame) const {
@@ -322,7 +337,8 @@ fs::path Capture::image_path(const std::string& motion, int camera, int frame) c
   std::error_code ec;
   if (!fs::is_directory(folder, ec))
     if (fs::path video = video_path(motion, camera); !video.empty()) return video;
-  return folder / (frame_name(frame) + ".png");
+  const fs::path found = frame_file(folder, frame);
+  return found.empty() ? folder / (frame_name(frame) + ".png") : found;
 }
 
 fs::path Capture::mask_path(const std::string& motion, int camera, int frame) const {
@@ -334,8 +350,9 @@ cv::Mat Capture::image(const std::string& motion, int camera, int frame) const {
   const fs::path path = image_path(motion, camera, frame);
   std::error_code ec;
   if (!fs::exists(path, ec)) throw Error(path.string(), "no such frame");
-  cv::Mat image = path.extension() == ".png"
-                      ? read_png(path, PngChannels::bgr)
+  cv::Mat image = path.extension() == ".png" || path.extension() == ".PNG" ? read_png(path, PngChannels::bgr)
+                  : is_frame_image_extension(path)
+                      ? read_frame_image(path)
                       : videos_->with(path, [&](VideoReader& r) { return r.read(frame); });
   check_size(image, rig_.cameras[camera], path);
   return image;

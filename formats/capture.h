@@ -1,7 +1,8 @@
 #pragma once
 // A capture tree (DESIGN.md §3):
 //   DIR/cameras.yaml
-//   DIR/<motion>/<camera>/<frame>.png      frames as PNG sequences (frame = 4 digits, 0000.png)
+//   DIR/<motion>/<camera>/<frame>.png      frames as PNG sequences (frame = 4 digits, 0000.png), or as
+//                                          .jpg, .tif, .dpx or .exr (formats/frame_image.h)
 //   DIR/<motion>/<camera>.{avi,mkv,mp4}    or one video file per camera, decoded with libav
 //   DIR/<motion>/mask/<camera>/<frame>.png masks, 8-bit, 255 = person (values >= 128 count as person)
 #include "formats/rig.h"
@@ -37,12 +38,14 @@ public:
   std::vector<cv::Mat> images(const std::string& motion, int frame, int skip = -1) const;
   std::vector<cv::Mat> masks(const std::string& motion, int frame) const;
 
-  // The frame's PNG, or the camera's video file when the motion has no PNG sequence for it.
+  // The frame's image file, or the camera's video file when the motion has no sequence for it.
   std::filesystem::path image_path(const std::string& motion, int camera, int frame) const;
   std::filesystem::path mask_path(const std::string& motion, int camera, int frame) const;
 
   // "0007" for 7.
   static std::string frame_name(int frame);
+  // FOLDER/0007.png, else the frame in another format that the folder holds, else empty.
+  static std::filesystem::path frame_file(const std::filesystem::path& folder, int frame);
 
 private:
   struct Videos;

@@ -74,8 +74,8 @@ bool decode(const std::vector<unsigned char>& bytes, PngChannels channels, cv::M
   const png_uint_32 width = png_get_image_width(png, info), height = png_get_image_height(png, info);
   const int depth = png_get_bit_depth(png, info), type = png_get_color_type(png, info);
   const bool colour = channels == PngChannels::bgr;
-  // The transformations, in the order cv::imread sets them up.
-  if (depth == 16) png_set_strip_16(png);
+  // The transformations, in the order cv::imread sets them up (but 16-bit values rounded to 8 bits).
+  if (depth == 16) png_set_scale_16(png); // rounded, v·255/65535, not the high byte
   png_set_strip_alpha(png);
   if (type == PNG_COLOR_TYPE_PALETTE) png_set_palette_to_rgb(png);
   if ((type & PNG_COLOR_MASK_COLOR) == 0 && depth < 8) png_set_expand_gray_1_2_4_to_8(png);

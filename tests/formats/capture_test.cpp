@@ -3,8 +3,12 @@
 #include "libshared/error.h"
 
 #include <gtest/gtest.h>
+#include <ImfArray.h>
+#include <ImfRgbaFile.h>
 #include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
 
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -113,6 +117,58 @@ TEST_F(TinyCapture, BadFrames) {
   fs::remove(dir / "cameras.yaml");
   expect_error([&] { gv::Capture{dir}; }, "cameras.yaml", "cannot open");
   expect_error([&] { gv::Capture{dir / "nowhere"}; }, "nowhere", "not a capture folder");
+}
+
+// Studios' other formats, through OpenImageIO: 16-bit TIFF (code values scaled with rounding), JPEG, float OpenEXR holding linear light (sRGB-encoded on reading), grey TIFF, any case of the
+// extension; a capture may mix them, frame by frame.
+TEST_F(TinyCapture, ReadsTiffJpegAndExrFrames) {
+  const fs::path camA = dir / "walk" / "camA", camB = dir / "walk" / "camB";
+  const cv::Mat a0 = frame(0, 0), a1 = frame(0, 1), a2 = frame(0, 2), b0 = frame(1, 0);
+  cv::Mat wide;
+  a0.convertTo(wide, CV_16UC3, 257);
+  fs::remove(camA / "0000.png");
+  ASSERT_TRUE(cv::imwrite((camA / "0000.tif").string(), wide));
+  fs::remove(camA / "0001.png");
+  ASSERT_TRUE(cv::imwrite((camA / "0001.JPG").string(), a1, {cv::IMWRITE_JPEG_QUALITY, 100}));
+  // Linear light: the sRGB code values decoded, as a float EXR holds them (R, G, B = channels 2, 1, 0).
+  Imf::Array2D<Imf::Rgba> linear(height, width);
+  const auto decode = [](uchar code) {
+    const double v = code / 255.0;
+    return half(static_cast<float>(v <= 0.04045 ? v / 12.92 : std::pow((v + 0.055) / 1.055, 2.4)));
+  };
+  for (int y = 0; y < height; ++y)
+    for (int x = 0; x < width; ++x) {
+      const cv::Vec3b p = a2.at<cv::Vec3b>(y, x);
+      linear[y][x] = Imf::Rgba(decode(p[2]), decode(p[1]), decode(p[0]), half(1.0f));
+    }
+  fs::remove(camA / "0002.png");
+  {
+    Imf::RgbaOutputFile out((camA / "0002.exr").c_str(), width, height, Imf::WRITE_RGBA);
+    out.setFrameBuffer(&linear[0][0], 1, width);
+    out.writePixels(height);
+  }
+  cv::Mat grey;
+  cv::cvtColor(b0, grey, cv::COLOR_BGR2GRAY);
+  fs::remove(camB / "0000.png");
+  ASSERT_TRUE(cv::imwrite((camB / "0000.tiff").string(), grey));
+
+  gv::Capture capture(dir);
+  EXPECT_EQ(capture.frame_count("walk"), 1) << "frame 0 is a TIFF, frame 1 a JPEG: a sequence is of one kind";
+  const auto max_difference = [](const cv::Mat& a, const cv::Mat& b) {
+    double m = 0;
+    cv::minMaxLoc(cv::abs(a - b) + cv::abs(b - a), nullptr, &m);
+    return m;
+  };
+  EXPECT_EQ(max_difference(capture.image("walk", 0, 0), a0), 0);
+  // JPEG is lossy: the frame as another decoder (OpenCV's libjpeg) reads it.
+  EXPECT_LE(max_difference(capture.image("walk", 0, 1), cv::imread((camA / "0001.JPG").string())), 2);
+  EXPECT_LE(max_difference(capture.image("walk", 0, 2), a2), 1);
+  cv::Mat grey_bgr;
+  cv::cvtColor(grey, grey_bgr, cv::COLOR_GRAY2BGR);
+  EXPECT_EQ(max_difference(capture.image("walk", 1, 0), grey_bgr), 0);
+
+  std::ofstream(camA / "0000.tif", std::ios::trunc) << "not a TIFF";
+  expect_error([&] { capture.image("walk", 0, 0); }, "0000.tif", "cannot read");
 }
 
 TEST_F(TinyCapture, ReadsVideos) {
