@@ -168,7 +168,7 @@ int speed(const std::vector<std::string>& a) {
   for (int run = 0; run < 3; ++run) {
     auto mesh = phases.time("read", [&] { return gv::remesh::read_spherical_mesh(a[1]); });
     faces = mesh.faces.size();
-    auto locator = phases.time("index", [&] { return std::make_unique<gv::remesh::SphereLocator>(mesh.sphere, mesh.faces); });
+    auto locator = phases.time("index", [&] { return std::make_unique<gv::SphereLocator>(mesh.sphere, mesh.faces); });
     auto direction = phases.time("relax", [&] { return gv::remesh::image_directions(mesh, *locator, options); });
     auto image = phases.time("resample", [&] { return gv::remesh::resample(mesh, *locator, direction, options.size); });
     phases.time("fit", [&] { if (options.fit) gv::remesh::fit_positions(mesh, direction, image, options.fitting); });

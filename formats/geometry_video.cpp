@@ -4,7 +4,7 @@
 #include "libshared/context.h"
 #include "libshared/error.h"
 #include "libshared/geometry_image_normals.h"
-#include "libshared/octahedral.h"
+#include "libshared/octahedral_representative.h"
 
 extern "C" {
 #include <libavcodec/avcodec.h>
@@ -54,13 +54,11 @@ void libav_log(void* avclass, int level, const char* format, va_list arguments) 
 
 void quiet_libav() { av_log_set_callback(libav_log); }
 
-// The pixel whose value every pixel identified with it takes: the lower index of a mirror pair, the
-// top-left corner for all four corners. Quantising that one pixel keeps the seam identities exact.
+// Per pixel, the pixel whose value every pixel identified with it takes (octahedral_representative):
+// quantising that one pixel keeps the seam identities exact.
 std::vector<int> seam_representatives(int N) {
   std::vector<int> rep(static_cast<std::size_t>(N) * N);
-  int last = N - 1;
-  for (int i = 0; i < N * N; ++i) rep[i] = std::min(i, octahedral_mirror(i, N));
-  for (int i : {0, last, last * N, last * N + last}) rep[i] = 0;
+  for (int i = 0; i < N * N; ++i) rep[static_cast<std::size_t>(i)] = octahedral_representative(i, N);
   return rep;
 }
 

@@ -7,8 +7,13 @@ add_library(gv_shared STATIC
   geometry_image_normals.cpp
   mesh_topology.cpp
   octahedral.cpp
+  octahedral_grid.cpp
+  octahedral_pyramid.cpp
+  octahedral_representative.cpp
   point_mesh_distance.cpp
   progress.cpp
+  sphere_embedding.cpp
+  sphere_locator.cpp
   stats.cpp
 )
 target_compile_options(gv_shared PRIVATE ${GV_WARNINGS})

@@ -7,5 +7,7 @@ gv_add_unit_test(test_libshared SOURCES
 gv_add_unit_test(test_camera SOURCES camera_test.cpp LIBS opencv_core opencv_calib3d)
 gv_add_unit_test(test_mesh_topology SOURCES mesh_topology_test.cpp LIBS gv_format_mesh)
 add_dependencies(test_mesh_topology gv-testgen)
-gv_add_unit_test(test_octahedral SOURCES octahedral_test.cpp geometry_image_normals_test.cpp)
+gv_add_unit_test(test_octahedral SOURCES octahedral_test.cpp geometry_image_normals_test.cpp octahedral_grid_test.cpp
+  octahedral_pyramid_test.cpp)
+gv_add_unit_test(test_spherical SOURCES sphere_embedding_test.cpp sphere_locator_test.cpp LIBS gv_format_mesh)
 gv_add_unit_test(test_camera_colour SOURCES camera_colour_test.cpp LIBS gv_camera_colour)

@@ -1,14 +1,16 @@
-// gv-remesh's library: point location against a scan, exact resampling of a mesh with an analytic
+// gv-remesh's library: exact resampling of a mesh with an analytic
 // spherical map, the border identities after every step, relaxation without folds, and the merged mesh.
 #include "formats/mesh.h"
+#include "libshared/mirror_sync.h"
 #include "libshared/octahedral.h"
+#include "libshared/octahedral_grid.h"
+#include "libshared/octahedral_representative.h"
+#include "libshared/sphere_locator.h"
 #include "tools/gv-diff/diff.h"
 #include "tools/gv-remesh/colour_fill.h"
 #include "tools/gv-remesh/fit.h"
-#include "tools/gv-remesh/octahedral_grid.h"
 #include "tools/gv-remesh/relax.h"
 #include "tools/gv-remesh/remesh.h"
-#include "tools/gv-remesh/sphere_locator.h"
 
 #include <Eigen/Geometry>
 #include <gtest/gtest.h>
@@ -49,55 +51,6 @@ void expect_mirrored(const GeometryImage& image) {
   expect_mirrored(image.position, image.size, "position");
   expect_mirrored(image.normal, image.size, "normal");
   if (!image.colour.empty()) expect_mirrored(image.colour, image.size, "colour");
-}
-
-TEST(SphereLocator, AgreesWithAScan) {
-  SphericalMesh m = ellipsoid(17);
-  SphereLocator locator(m.sphere, m.faces);
-  std::mt19937 random(5);
-  std::normal_distribution<double> normal;
-  for (int q = 0; q < 2000; ++q) {
-    Eigen::Vector3d d(normal(random), normal(random), normal(random));
-    d.normalize();
-    auto hit = locator.locate(d);
-    ASSERT_GE(hit.face, 0);
-    EXPECT_NEAR(hit.weights.sum(), 1.0, 1e-12);
-    EXPECT_GE(hit.weights.minCoeff(), 0.0);
-    const auto& t = m.faces[static_cast<std::size_t>(hit.face)];
-    Eigen::Vector3d p = hit.weights[0] * m.sphere[t[0]] + hit.weights[1] * m.sphere[t[1]] + hit.weights[2] * m.sphere[t[2]];
-    EXPECT_LT((p.normalized() - d).norm(), 1e-12);
-    // No other triangle holds d strictly inside.
-    for (std::size_t f = 0; f < m.faces.size(); ++f) {
-      if (static_cast<long>(f) == hit.face) continue;
-      const auto& u = m.faces[f];
-      const Eigen::Vector3d &a = m.sphere[u[0]], &b = m.sphere[u[1]], &c = m.sphere[u[2]];
-      bool inside = d.dot(b.cross(c)) > 1e-9 && d.dot(c.cross(a)) > 1e-9 && d.dot(a.cross(b)) > 1e-9;
-      ASSERT_FALSE(inside) << "query " << q << " also in face " << f;
-    }
-  }
-}
-
-TEST(SphereLocator, CoarseMeshWithLargeTriangles) {
-  SphericalMesh m = ellipsoid(3); // the octahedron itself: triangles spanning 90°
-  SphereLocator locator(m.sphere, m.faces);
-  for (int r = 0; r < 33; ++r)
-    for (int c = 0; c < 33; ++c) {
-      Eigen::Vector3d d = octahedral_direction(r, c, 33);
-      auto hit = locator.locate(d);
-      ASSERT_GE(hit.weights.minCoeff(), 0.0);
-      const auto& t = m.faces[static_cast<std::size_t>(hit.face)];
-      Eigen::Vector3d p = hit.weights[0] * m.sphere[t[0]] + hit.weights[1] * m.sphere[t[1]] + hit.weights[2] * m.sphere[t[2]];
-      ASSERT_LT((p.normalized() - d).norm(), 1e-12) << r << " " << c;
-    }
-}
-
-TEST(OctahedralGrid, IsAClosedSphere) {
-  for (int N : {3, 5, 17, 255, 257}) {
-    OctahedralGrid g = octahedral_grid(N);
-    EXPECT_EQ(g.vertices(), N * N - 2 * N + 3) << N;
-    EXPECT_EQ(g.triangles.size(), 2u * (N - 1) * (N - 1)) << N;
-    EXPECT_EQ(g.ring.size(), 3 * g.triangles.size()) << N; // each edge seen from both ends
-  }
 }
 
 // Every sampled pixel lies on the mesh where its direction meets it: scaled back to the sphere, the

@@ -9,6 +9,7 @@
 // Prints one JSON object (quality) or one line per part (parts) on stdout.
 #include "formats/mesh.h"
 #include "libshared/error.h"
+#include "libshared/spherical_area.h"
 #include "tools/gv-sphmap/map_quality.h"
 #include "tools/gv-synth/actor.h"
 
@@ -39,8 +40,8 @@ int quality(const std::string& mesh_path, const std::string& sphere_path) {
   for (auto& p : reference.points) sphere.push_back(p.normalized());
   gv::sphmap::MapQuality q = gv::sphmap::map_quality(mesh, sphere);
   nlohmann::ordered_json out = {{"faces", mesh.n_faces()},
-                                {"flipped", q.flipped},
-                                {"area_ratio", q.area_ratio},
+                                {"flipped", q.embedding.folded},
+                                {"area_ratio", q.embedding.coverage},
                                 {"density_max_over_min", q.density_ratio},
                                 {"density_cv", q.density_cv},
                                 {"l2_stretch", q.l2_stretch},
@@ -117,7 +118,7 @@ int parts(const std::string& sphere_path, const std::string& synth_json) {
       m += mesh.property(material, v) / 3;
     }
     PartFigures& part = figures[part_name(actor.bones[nearest_bone(actor, {m[0], m[1], m[2]})])];
-    double a = gv::sphmap::spherical_area(s[0], s[1], s[2]);
+    double a = gv::spherical_area(s[0], s[1], s[2]);
     double surface = 0.5 * cross(p[1] - p[0], p[2] - p[0]).norm();
     ++part.faces;
     part.min_area = std::min(part.min_area, a);

@@ -3,6 +3,8 @@
 #include "formats/mesh.h"
 #include "libshared/error.h"
 #include "libshared/mesh_topology.h"
+#include "libshared/spherical_area.h"
+#include "libshared/spherical_positive.h"
 #include "tools/gv-sphmap/kernel.h"
 #include "tools/gv-sphmap/map_quality.h"
 #include "tools/gv-sphmap/progressive_mesh.h"
@@ -47,8 +49,8 @@ void expect_embedding(const Mesh& mesh, const std::vector<Vec3>& sphere) {
   ASSERT_EQ(sphere.size(), mesh.n_vertices());
   for (auto& s : sphere) ASSERT_NEAR(s.norm(), 1.0, 1e-12);
   MapQuality q = map_quality(mesh, sphere);
-  EXPECT_EQ(q.flipped, 0);
-  EXPECT_NEAR(q.area_ratio, 1.0, 1e-9);
+  EXPECT_EQ(q.embedding.folded, 0);
+  EXPECT_NEAR(q.embedding.coverage, 1.0, 1e-9);
   EXPECT_GT(q.min_area, 0.0);
 }
 
@@ -91,18 +93,6 @@ TEST(Kernel, SplitLandsInsideTheRing) {
   Vec3 p = split_position(anchor, edges);
   EXPECT_TRUE(in_kernel(p, edges));
   EXPECT_NEAR(p.norm(), 1.0, 1e-12);
-}
-
-TEST(Orientation, TinyTrianglesAreJudgedRight) {
-  // A spherical triangle of about 1e-20 sr, far below the rounding error of the plain triple product.
-  Vec3 a = Vec3(0.3, 0.4, 1).normalized();
-  Vec3 b = (a + Vec3(1e-10, 0, 0)).normalized(), c = (a + Vec3(0, 1e-10, 0)).normalized();
-  bool ccw = dot(a, cross(b - a, c - a)) > 0;
-  EXPECT_EQ(orientation(a, b, c) > 0, ccw);
-  EXPECT_EQ(orientation(b, c, a) > 0, ccw);
-  EXPECT_EQ(orientation(a, c, b) > 0, !ccw);
-  EXPECT_EQ(positive(a, b, c), ccw);
-  EXPECT_EQ(positive(c, a, b), ccw);
 }
 
 TEST(Topology, ProblemsAreNamedWithNumbers) {
@@ -184,8 +174,18 @@ TEST(Sphmap, DataMeshesAreEmbeddings) {
     o.final_sweeps = 10; // the property does not depend on it; CI time does
     auto sphere = spherical_map(mesh, o);
     expect_embedding(mesh, sphere);
+    // The marching-cubes slivers (faces under 1e-10 m²) keep their margin whichever corner judges them.
+    for (auto f : mesh.faces()) {
+      if (!(mesh.calc_face_area(f) < 1e-10)) continue;
+      std::array<Vec3, 3> s;
+      int k = 0;
+      for (auto v : mesh.fv_range(f)) s[static_cast<std::size_t>(k++)] = sphere[static_cast<std::size_t>(v.idx())];
+      EXPECT_TRUE(spherical_positive(s[0], s[1], s[2]) && spherical_positive(s[1], s[2], s[0]) &&
+                  spherical_positive(s[2], s[0], s[1]))
+          << "face " << f.idx();
+    }
     MapQuality q = map_quality(mesh, sphere);
-    std::cout << name << ": ours  flipped " << q.flipped << " area/4pi " << q.area_ratio << " D max/min "
+    std::cout << name << ": ours  flipped " << q.embedding.folded << " area/4pi " << q.embedding.coverage << " D max/min "
               << q.density_ratio << " D cv " << q.density_cv << " L2 stretch " << q.l2_stretch << "\n";
   }
 }

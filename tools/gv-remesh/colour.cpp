@@ -1,9 +1,9 @@
 #include "tools/gv-remesh/colour.h"
 
 #include "libshared/camera_colour.h"
+#include "libshared/mirror_sync.h"
 #include "libshared/octahedral.h"
 #include "tools/gv-remesh/colour_fill.h"
-#include "tools/gv-remesh/octahedral_grid.h"
 
 namespace gv::remesh {
 

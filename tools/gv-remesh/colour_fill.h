@@ -1,9 +1,9 @@
 #pragma once
 // Colours for the pixels of a geometry image that no camera saw, by multiresolution blending (Burt &
-// Adelson 1983) on the sphere: the seen colours and their weights are reduced level by level with the
-// 5-tap binomial kernel, padded across the border by the octahedral half-turn (octahedral_wrap), down to
-// 3×3; going back up, each level keeps what it saw and takes the rest from the level below, so that a
-// hole gets the low frequencies of its surroundings and the seen pixels keep their own colour.
+// Adelson 1983) on the sphere: the seen colours and their weights are reduced level by level
+// (libshared/octahedral_pyramid.h) down to 3×3; going back up, each level keeps what it saw and takes
+// the rest from the level below, so that a hole gets the low frequencies of its surroundings and the seen
+// pixels keep their own colour.
 #include <Eigen/Core>
 
 #include <vector>

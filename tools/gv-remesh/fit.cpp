@@ -1,9 +1,9 @@
 #include "tools/gv-remesh/fit.h"
 
+#include "libshared/octahedral_grid.h"
 #include "libshared/parallel_for.h"
-#include "tools/gv-remesh/octahedral_grid.h"
+#include "libshared/sphere_locator.h"
 #include "tools/gv-remesh/remesh.h"
-#include "tools/gv-remesh/sphere_locator.h"
 
 #include <Eigen/Geometry>
 #include <Eigen/IterativeLinearSolvers>

@@ -10,8 +10,8 @@
 // iterations to carry samples from the body into a limb. The relaxation therefore runs coarse to fine
 // (Zhou et al.'s multiresolution schedule): the octahedron's 5×5 grid is relaxed, 1-to-4 subdivided at
 // its edge midpoints, relaxed again, and so on up to the image's grid.
-#include "tools/gv-remesh/octahedral_grid.h"
-#include "tools/gv-remesh/sphere_locator.h"
+#include "libshared/octahedral_grid.h"
+#include "libshared/sphere_locator.h"
 
 #include <Eigen/Core>
 

@@ -2,20 +2,22 @@
 
 #include "formats/mesh.h"
 #include "libshared/error.h"
+#include "libshared/mirror_sync.h"
 #include "libshared/octahedral.h"
+#include "libshared/octahedral_grid.h"
+#include "libshared/octahedral_representative.h"
 #include "libshared/parallel_for.h"
+#include "libshared/sphere_embedding.h"
+#include "libshared/sphere_locator.h"
 #include "libshared/stats.h"
 #include "tools/gv-remesh/fit.h"
-#include "tools/gv-remesh/octahedral_grid.h"
 #include "tools/gv-remesh/relax.h"
-#include "tools/gv-remesh/sphere_locator.h"
 
 #include <Eigen/Geometry>
 
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
-#include <numbers>
 
 namespace gv::remesh {
 namespace {
@@ -51,22 +53,12 @@ std::vector<Eigen::Vector3d> pixel_directions(const OctahedralGrid& grid, const 
   return out;
 }
 
-// The checks of spherical_mesh after the arrays are filled: faces, folds and the total area.
+// The checks of spherical_mesh after the arrays are filled: faces, then the embedding itself, judged as
+// gv-sphmap judges the maps it writes.
 void check_embedding(const SphericalMesh& m, const std::string& path) {
   if (m.faces.empty()) throw Error(path, "no faces");
-  long folded = 0;
-  double area = 0;
-  for (const auto& t : m.faces) {
-    const Eigen::Vector3d &a = m.sphere[t[0]], &b = m.sphere[t[1]], &c = m.sphere[t[2]];
-    double triple = a.dot(b.cross(c));
-    if (!(triple > 0)) ++folded;
-    area += 2 * std::atan2(triple, 1 + a.dot(b) + b.dot(c) + c.dot(a));
-  }
-  if (folded > 0) throw Error(path, "the \"sphere\" property is not an embedding: " + std::to_string(folded) +
-                                        " of " + std::to_string(m.faces.size()) + " triangles folded or degenerate");
-  if (std::abs(area / (4 * std::numbers::pi) - 1) > 1e-3)
-    throw Error(path, "the \"sphere\" property covers the sphere " + std::to_string(area / (4 * std::numbers::pi)) +
-                          " times, not once");
+  SphereEmbedding e = sphere_embedding(m.sphere, m.faces);
+  if (!e.embedding()) throw Error(path, "the \"sphere\" property " + e.problem());
 }
 
 Eigen::Vector3d unit_sphere_direction(const OpenMesh::Vec3d& p, std::size_t v, const std::string& path) {

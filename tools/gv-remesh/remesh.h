@@ -4,8 +4,8 @@
 // geometry image (libshared/octahedral.h).
 #include "formats/geometry_image.h"
 #include "libshared/mesh.h"
+#include "libshared/sphere_locator.h"
 #include "tools/gv-remesh/fit.h"
-#include "tools/gv-remesh/sphere_locator.h"
 
 #include <Eigen/Core>
 

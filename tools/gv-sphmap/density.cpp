@@ -1,6 +1,8 @@
 #include "tools/gv-sphmap/density.h"
 
 #include "libshared/parallel_for.h"
+#include "libshared/spherical_area.h"
+#include "libshared/spherical_positive.h"
 #include "tools/gv-sphmap/vertex_rings.h"
 
 #include <atomic>
@@ -60,7 +62,7 @@ int optimise_density(const std::vector<Triangle>& faces, std::vector<Vec3>& sphe
           bool inside = true;
           for (int k = inc.offset[v]; k < inc.offset[v + 1] && inside; ++k) {
             auto [a, b] = opposite(faces[inc.incident[k]], v);
-            inside = positive(p, sphere[a], sphere[b]);
+            inside = spherical_positive(p, sphere[a], sphere[b]);
           }
           if (inside) {
             if ((p - s).norm() > options.epsilon) moved_far.fetch_add(1, std::memory_order_relaxed);

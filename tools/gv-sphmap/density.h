@@ -3,7 +3,6 @@
 // weighted Laplacian steps of Eq. 3, each vertex kept inside the kernel of its 1-ring so that no face ever
 // flips.
 #include "tools/gv-sphmap/progressive_mesh.h"
-#include "tools/gv-sphmap/spherical_triangle.h"
 
 #include <vector>
 

@@ -1,5 +1,7 @@
 #include "tools/gv-sphmap/kernel.h"
 
+#include "libshared/spherical_positive.h"
+
 #include <algorithm>
 #include <array>
 #include <limits>
@@ -8,7 +10,7 @@ namespace gv::sphmap {
 
 bool in_kernel(const Vec3& p, const std::vector<RingEdge>& ring) {
   for (auto& [a, b] : ring)
-    if (!positive(p, a, b)) return false;
+    if (!spherical_positive(p, a, b)) return false;
   return true;
 }
 

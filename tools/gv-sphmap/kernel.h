@@ -3,7 +3,7 @@
 // ring is positively oriented, det[p, a, b] > 0 for each ring edge (a, b). It is the intersection of the
 // sphere with a convex cone, so a segment between two points of the kernel stays inside it (after
 // normalising): moves are checked once, at their end.
-#include "tools/gv-sphmap/spherical_triangle.h"
+#include "tools/gv-sphmap/progressive_mesh.h"
 
 #include <utility>
 #include <vector>
@@ -12,7 +12,7 @@ namespace gv::sphmap {
 
 using RingEdge = std::pair<Vec3, Vec3>;
 
-// True when p lies strictly inside the kernel of the ring (see positive()).
+// True when p lies strictly inside the kernel of the ring (see spherical_positive()).
 bool in_kernel(const Vec3& p, const std::vector<RingEdge>& ring);
 
 // A point well inside the kernel of the ring of a vertex just split off `anchor` (the position of the

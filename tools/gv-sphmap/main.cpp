@@ -37,17 +37,17 @@ int run(const Options& o) {
     sphere = gv::sphmap::spherical_map(mesh, o.map);
   }
   gv::sphmap::MapQuality q = gv::sphmap::map_quality(mesh, sphere);
-  if (q.flipped != 0) throw gv::Error(o.input, std::to_string(q.flipped) + " faces flipped on the sphere");
+  if (!q.embedding.embedding()) throw gv::Error(o.input, "the map " + q.embedding.problem());
   auto& s = gv::stats();
   s["vertices"] = mesh.n_vertices();
   s["faces"] = mesh.n_faces();
-  s["flipped"] = q.flipped;
-  s["area_ratio"] = q.area_ratio;
+  s["flipped"] = q.embedding.folded;
+  s["area_ratio"] = q.embedding.coverage;
   s["density_max_over_min"] = q.density_ratio;
   s["density_cv"] = q.density_cv;
   s["l2_stretch"] = q.l2_stretch;
   s["min_spherical_area"] = q.min_area;
-  gv::note("flipped " + std::to_string(q.flipped) + ", area/4pi " + std::to_string(q.area_ratio) +
+  gv::note("flipped " + std::to_string(q.embedding.folded) + ", area/4pi " + std::to_string(q.embedding.coverage) +
            ", density max/min " + std::to_string(q.density_ratio) + ", L2 stretch " +
            std::to_string(q.l2_stretch));
 

@@ -1,5 +1,6 @@
 #include "tools/gv-sphmap/map_quality.h"
 
+#include "libshared/spherical_area.h"
 #include "tools/gv-sphmap/density.h"
 
 #include <algorithm>
@@ -32,7 +33,7 @@ MapQuality map_quality(const Mesh& mesh, const std::vector<Vec3>& sphere) {
   MapQuality q;
   std::vector<Triangle> faces;
   faces.reserve(mesh.n_faces());
-  double area = 0, stretch_sum = 0, surface_total = 0, domain_total = 0;
+  double stretch_sum = 0, surface_total = 0, domain_total = 0;
   q.min_area = std::numeric_limits<double>::infinity();
   for (auto f : mesh.faces()) {
     Triangle t{};
@@ -45,16 +46,13 @@ MapQuality map_quality(const Mesh& mesh, const std::vector<Vec3>& sphere) {
       ++k;
     }
     faces.push_back(t);
-    if (!(orientation(s[0], s[1], s[2]) > 0)) ++q.flipped;
-    double a = spherical_area(s[0], s[1], s[2]);
-    area += a;
-    q.min_area = std::min(q.min_area, a);
+    q.min_area = std::min(q.min_area, spherical_area(s[0], s[1], s[2]));
     double surface = 0.5 * cross(p[1] - p[0], p[2] - p[0]).norm();
     surface_total += surface;
     domain_total += 0.5 * cross(s[1] - s[0], s[2] - s[0]).norm();
     stretch_sum += surface * squared_stretch(s, p);
   }
-  q.area_ratio = area / (4 * M_PI);
+  q.embedding = sphere_embedding(sphere, faces);
   q.l2_stretch = std::sqrt(stretch_sum / surface_total * domain_total / surface_total);
 
   std::vector<double> d = sampling_density(faces, sphere);

@@ -8,6 +8,8 @@
 
 namespace gv::sphmap {
 
+// The stage's vocabulary: points and sphere directions, and a face as its three vertex numbers.
+using Vec3 = OpenMesh::Vec3d;
 using Triangle = std::array<int, 3>;
 
 // The inverse of one collapse of v0 into v1: v0 comes back, the two faces the collapse removed come back

@@ -2,6 +2,7 @@
 
 #include "libshared/error.h"
 #include "libshared/progress.h"
+#include "libshared/spherical_orientation.h"
 #include "libshared/stats.h"
 #include "tools/gv-sphmap/density.h"
 #include "tools/gv-sphmap/kernel.h"
@@ -32,7 +33,7 @@ void place_tetrahedron(const ProgressiveMesh& pm, std::vector<Vec3>& sphere) {
   sphere[t[1]] = corner[1];
   sphere[t[2]] = corner[2];
   sphere[apex] = corner[3];
-  if (orientation(sphere[t[0]], sphere[t[1]], sphere[t[2]]) < 0) std::swap(sphere[t[1]], sphere[t[2]]);
+  if (spherical_orientation(sphere[t[0]], sphere[t[1]], sphere[t[2]]) < 0) std::swap(sphere[t[1]], sphere[t[2]]);
 }
 
 // A stage of the map, timed for --stats in wall seconds ("seconds") and in CPU seconds of all threads

@@ -7,7 +7,7 @@
 // sweeps of the density energy (Eq. 2, D0 = 1).
 #include "libshared/mesh.h"
 #include "libshared/mesh_topology.h"
-#include "tools/gv-sphmap/spherical_triangle.h"
+#include "tools/gv-sphmap/progressive_mesh.h"
 
 #include <string>
 #include <vector>

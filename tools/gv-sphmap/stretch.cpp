@@ -1,6 +1,7 @@
 #include "tools/gv-sphmap/stretch.h"
 
 #include "libshared/parallel_for.h"
+#include "libshared/spherical_positive.h"
 #include "tools/gv-sphmap/vertex_rings.h"
 
 #include <algorithm>
@@ -67,13 +68,13 @@ std::array<double, 3> target_edges(const Triangle& t, const std::vector<Vec3>& p
 // A(Δ) |J|² / 2 for the face (q0, q1, q2) with v at q0, or A(Δ) |J|⁴ / 4 for the L4 norm:
 // |J|² = Σ_i (d_ij · d_ik) |p_j − p_k|² / (2 A_chord)², the cotangent formula. 2 A_chord is taken as det[q0, q1, q2], the same for small triangles but zero for
 // three points on a great circle, whose chord triangle is large: so the energy is a barrier against every
-// way a spherical triangle dies. Infinite where the face is not positive() (spherical_triangle.h), tested
+// way a spherical triangle dies. Infinite where the face is not spherical_positive() (libshared/spherical_positive.h), tested
 // on the same determinant in squares.
 inline double face_energy(const P& q0, const P& q1, const P& q2, const RingFace& f) {
   P d01 = q1 - q0, d02 = q2 - q0, d12 = q2 - q1;
   double det = dot(q0, cross(d01, d02));
   double twice_chord = det * det;
-  if (!(det > 0) || !(twice_chord > kMinSine * kMinSine * dot(d01, d01) * dot(d02, d02))) return kInfinity;
+  if (!(det > 0) || !(twice_chord > kSphericalMinSine * kSphericalMinSine * dot(d01, d01) * dot(d02, d02))) return kInfinity;
   double sum = dot(d01, d02) * f.e0 - dot(d01, d12) * f.e1 + dot(d02, d12) * f.e2;
   if (!f.l4) return f.half_area * sum / twice_chord;
   double squared = sum / twice_chord;

@@ -6,7 +6,6 @@
 // bound as a spherical triangle shrinks, so it gives every part of the surface room on the sphere in
 // proportion to its area; every move is also kept inside the vertex's kernel, so no face flips.
 #include "tools/gv-sphmap/progressive_mesh.h"
-#include "tools/gv-sphmap/spherical_triangle.h"
 
 #include <vector>
 

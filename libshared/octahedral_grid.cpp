@@ -1,16 +1,11 @@
-#include "tools/gv-remesh/octahedral_grid.h"
+#include "libshared/octahedral_grid.h"
 
 #include "libshared/octahedral.h"
+#include "libshared/octahedral_representative.h"
 
 #include <algorithm>
 
-namespace gv::remesh {
-
-int octahedral_representative(int index, int N) {
-  int last = N - 1, row = index / N, col = index % N;
-  if ((row == 0 || row == last) && (col == 0 || col == last)) return 0;
-  return std::min(index, octahedral_mirror(index, N));
-}
+namespace gv {
 
 OctahedralGrid octahedral_grid(int N) {
   OctahedralGrid g;
@@ -44,4 +39,4 @@ OctahedralGrid octahedral_grid(int N) {
   return g;
 }
 
-} // namespace gv::remesh
+} // namespace gv

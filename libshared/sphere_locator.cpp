@@ -1,4 +1,4 @@
-#include "tools/gv-remesh/sphere_locator.h"
+#include "libshared/sphere_locator.h"
 
 #include <Eigen/Geometry>
 
@@ -6,7 +6,7 @@
 #include <cmath>
 #include <limits>
 
-namespace gv::remesh {
+namespace gv {
 namespace {
 
 // A cube face: the axis k of the largest |component| and its sign.
@@ -178,4 +178,4 @@ SphereLocator::Hit SphereLocator::locate(const Eigen::Vector3d& d, long hint) co
   return best;
 }
 
-} // namespace gv::remesh
+} // namespace gv

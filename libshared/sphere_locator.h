@@ -13,7 +13,7 @@
 #include <cstdint>
 #include <vector>
 
-namespace gv::remesh {
+namespace gv {
 
 class SphereLocator {
 public:
@@ -45,4 +45,4 @@ private:
   std::vector<std::uint32_t> items_;
 };
 
-} // namespace gv::remesh
+} // namespace gv
