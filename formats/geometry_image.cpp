@@ -92,7 +92,7 @@ GeometryImage read_geometry_image(const std::string& path) {
     in.read(magic, sizeof magic);
     std::string_view first(magic, static_cast<std::size_t>(in.gcount()));
     if (first.substr(0, 4) != std::string_view("\x76\x2f\x31\x01", 4))
-      throw Error(path, "not an OpenEXR file" + file_kind(first));
+      throw Error(path, "not an OpenEXR file" + file_kind_note(first));
   }
   try {
     Imf::InputFile file(path.c_str());

@@ -110,7 +110,7 @@ struct Header {
 
 Header parse_header(const std::string& path, const std::string& data) {
   if (data.rfind("ply\n", 0) != 0 && data.rfind("ply\r\n", 0) != 0)
-    throw Error(path, "not a PLY file" + file_kind(data));
+    throw Error(path, "not a PLY file" + file_kind_note(data));
   Header header;
   std::size_t pos = 0;
   int line_number = 0;
@@ -389,7 +389,7 @@ double text_number(const std::string& path, std::istringstream& words, const std
 
 // OBJ: `v x y z`, `vn`, and `f a a/b a/b/c a//c ...` with 1-based or negative indices; the rest is skipped.
 RawMesh read_obj(const std::string& path, const std::string& data) {
-  if (data.find('\0') != std::string::npos) throw Error(path, "not an OBJ file" + file_kind(data));
+  if (data.find('\0') != std::string::npos) throw Error(path, "not an OBJ file" + file_kind_note(data));
   RawMesh mesh;
   std::vector<OpenMesh::Vec3d> corner_normals;
   std::istringstream lines(data);
@@ -418,7 +418,7 @@ RawMesh read_obj(const std::string& path, const std::string& data) {
       add_polygon(path, mesh, mesh.faces.size(), ids);
     }
   }
-  if (mesh.points.empty()) throw Error(path, "not an OBJ file (no vertices)" + file_kind(data));
+  if (mesh.points.empty()) throw Error(path, "not an OBJ file (no vertices)" + file_kind_note(data));
   if (corner_normals.size() == mesh.points.size()) mesh.normals = corner_normals;
   check_vertices(path, mesh);
   return mesh;
@@ -429,7 +429,7 @@ RawMesh read_off(const std::string& path, const std::string& data) {
   std::istringstream words(data);
   std::string magic;
   words >> magic;
-  if (magic != "OFF") throw Error(path, "not an OFF file (no OFF header)" + file_kind(data));
+  if (magic != "OFF") throw Error(path, "not an OFF file (no OFF header)" + file_kind_note(data));
   double v = text_number(path, words, "OFF counts"), f = text_number(path, words, "OFF counts");
   text_number(path, words, "OFF counts");
   if (v < 0 || f < 0 || v != std::floor(v) || f != std::floor(f) || v + f > static_cast<double>(data.size()))

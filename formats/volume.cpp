@@ -95,7 +95,7 @@ void check_file(const std::string& path) {
   char magic[8] = {};
   in.read(magic, sizeof magic);
   if (!in || std::memcmp(magic, "\x20\x42\x44\x56\0\0\0\0", 8) != 0) {
-    throw Error(path, "not an OpenVDB file" + file_kind(std::string_view(magic, in.gcount())));
+    throw Error(path, "not an OpenVDB file" + file_kind_note(std::string_view(magic, static_cast<std::size_t>(in.gcount()))));
   }
   if (size < kUuidOffset + kUuidLength) throw Error(path, "truncated: the OpenVDB header is incomplete");
   check_layout(path, in, size);

@@ -1,4 +1,5 @@
 # One test binary per format module: a broken module does not stop the others' tests from building.
+gv_add_unit_test(test_file_kind SOURCES file_kind_test.cpp)
 gv_add_unit_test(test_motion_graph SOURCES motion_graph_test.cpp LIBS gv_format_motion_graph)
 gv_add_unit_test(test_geometry_image SOURCES geometry_image_test.cpp LIBS gv_format_geometry_image)
 gv_add_unit_test(test_png SOURCES png_test.cpp LIBS gv_format_png opencv_imgcodecs)

@@ -1,5 +1,6 @@
 #include "tools/gv-diff/diff.h"
 
+#include "formats/file_kind.h"
 #include "formats/geometry_image.h"
 #include "formats/mesh.h"
 #include "libshared/error.h"
@@ -16,23 +17,21 @@
 namespace gv {
 namespace {
 
-enum class Kind { mesh, geometry_image, geometry_video };
-
-const char* kind_name(Kind kind) {
+const char* kind_name(FileKind kind) {
   switch (kind) {
-  case Kind::mesh: return "mesh";
-  case Kind::geometry_image: return "geometry image";
-  case Kind::geometry_video: return "geometry video";
+  case FileKind::mesh: return "mesh";
+  case FileKind::geometry_image: return "geometry image";
+  case FileKind::geometry_video: return "geometry video";
+  default: return "";
   }
-  return "";
 }
 
-Kind kind_of(const std::string& path) {
+// By the name alone, before the files are opened: a missing file still has a kind to be refused by.
+FileKind kind_of(const std::string& path) {
+  FileKind kind = file_kind_of_name(path);
+  if (kind == FileKind::mesh || kind == FileKind::geometry_image || kind == FileKind::geometry_video) return kind;
   std::string ext = std::filesystem::path(path).extension().string();
   std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
-  if (ext == ".ply" || ext == ".obj" || ext == ".off") return Kind::mesh;
-  if (ext == ".exr") return Kind::geometry_image;
-  if (ext == ".avi") return Kind::geometry_video;
   throw Error(path, "unsupported kind" + (ext.empty() ? std::string() : " (" + ext + ")") +
                         ": gv-diff compares .ply/.obj/.off meshes, .exr geometry images and .avi geometry videos");
 }
@@ -101,7 +100,7 @@ DiffResult not_comparable(nlohmann::ordered_json figures, const std::string& rea
 }
 
 DiffResult diff_files(const std::string& a, const std::string& b, const DiffOptions& options) {
-  Kind ka = kind_of(a), kb = kind_of(b);
+  FileKind ka = kind_of(a), kb = kind_of(b);
   check_readable(a);
   check_readable(b);
   if (ka != kb) {
@@ -110,19 +109,20 @@ DiffResult diff_files(const std::string& a, const std::string& b, const DiffOpti
     return not_comparable(figures, "different kinds");
   }
   switch (ka) {
-  case Kind::mesh: {
+  case FileKind::mesh: {
     Timer read("read");
     Mesh ma = read_mesh(a), mb = read_mesh(b);
     read.stop();
     return diff_meshes(ma, mb, options);
   }
-  case Kind::geometry_image: {
+  case FileKind::geometry_image: {
     Timer read("read");
     GeometryImage ia = read_geometry_image(a), ib = read_geometry_image(b);
     read.stop();
     return diff_geometry_images(ia, ib, options);
   }
-  case Kind::geometry_video: return diff_geometry_videos(a, b, options);
+  case FileKind::geometry_video: return diff_geometry_videos(a, b, options);
+  default: break;
   }
   throw Error(a, "unsupported kind");
 }

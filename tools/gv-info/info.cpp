@@ -1,5 +1,6 @@
 #include "tools/gv-info/info.h"
 
+#include "formats/file_kind.h"
 #include "formats/geometry_image.h"
 #include "formats/geometry_video.h"
 #include "formats/mesh.h"
@@ -12,7 +13,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <limits>
@@ -29,9 +29,7 @@ bool yes_no(bool b) { return b; }
 
 template <class V> Json triple(const V& v) { return Json::array({v[0], v[1], v[2]}); }
 
-enum class Kind { Rig, Mesh, Volume, GeometryImage, GeometryVideo, MotionGraph, Unknown };
-
-Kind kind_of(const std::string& path) {
+FileKind kind_of(const std::string& path) {
   std::error_code ec;
   if (!fs::exists(path, ec)) throw Error(path, "no such file");
   if (fs::is_directory(path, ec)) throw Error(path, "is a directory");
@@ -40,21 +38,11 @@ Kind kind_of(const std::string& path) {
   in.read(head, sizeof head);
   auto n = static_cast<std::size_t>(in.gcount());
   if (n == 0) throw Error(path, "empty file");
-  auto starts = [&](const char* magic, std::size_t size) { return n >= size && std::memcmp(head, magic, size) == 0; };
-  if (starts("ply\n", 4) || starts("ply\r\n", 5)) return Kind::Mesh;
-  if (starts("\x20\x42\x44\x56\0\0\0\0", 8)) return Kind::Volume;
-  if (starts("\x76\x2f\x31\x01", 4)) return Kind::GeometryImage;
-  if (n >= 12 && starts("RIFF", 4) && std::memcmp(head + 8, "AVI ", 4) == 0) return Kind::GeometryVideo;
-  if (starts("%YAML", 5)) return Kind::Rig;
-  std::string ext = fs::path(path).extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
-  if (ext == ".ply" || ext == ".obj" || ext == ".off") return Kind::Mesh;
-  if (ext == ".yaml" || ext == ".yml") return Kind::Rig;
-  if (ext == ".json") return Kind::MotionGraph;
-  if (ext == ".vdb") return Kind::Volume;
-  if (ext == ".exr") return Kind::GeometryImage;
-  if (ext == ".avi") return Kind::GeometryVideo;
-  return Kind::Unknown;
+  FileKind kind = file_kind(std::string_view(head, n));
+  // A PNG or another RIFF file is none of gv's, whatever its name says; the name decides only where the
+  // bytes say nothing.
+  if (kind == FileKind::unknown || kind == FileKind::png || kind == FileKind::riff) kind = file_kind_of_name(path);
+  return kind;
 }
 
 Json describe_rig(const std::string& path) {
@@ -221,13 +209,15 @@ void flatten(std::ostringstream& out, const std::string& key, const Json& v) {
 Json describe_file(const std::string& path) {
   try {
     switch (kind_of(path)) {
-    case Kind::Rig: return describe_rig(path);
-    case Kind::Mesh: return describe_mesh(path);
-    case Kind::Volume: return describe_volume(path);
-    case Kind::GeometryImage: return describe_geometry_image(path);
-    case Kind::GeometryVideo: return describe_geometry_video(path);
-    case Kind::MotionGraph: return describe_motion_graph(path);
-    case Kind::Unknown: break;
+    case FileKind::rig: return describe_rig(path);
+    case FileKind::mesh: return describe_mesh(path);
+    case FileKind::volume: return describe_volume(path);
+    case FileKind::geometry_image: return describe_geometry_image(path);
+    case FileKind::geometry_video: return describe_geometry_video(path);
+    case FileKind::motion_graph: return describe_motion_graph(path);
+    case FileKind::png:
+    case FileKind::riff:
+    case FileKind::unknown: break;
     }
   } catch (const Error&) {
     throw;
