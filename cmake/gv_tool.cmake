@@ -9,7 +9,7 @@ function(gv_add_tool)
   get_filename_component(name ${CMAKE_CURRENT_SOURCE_DIR} NAME)
   add_executable(${name} ${ARG_SOURCES})
   target_compile_options(${name} PRIVATE ${GV_WARNINGS})
-  target_link_libraries(${name} PRIVATE gv_shared ${ARG_LIBS})
+  target_link_libraries(${name} PRIVATE gv_cli ${ARG_LIBS})
   install(TARGETS ${name} RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
   set(scd ${PROJECT_SOURCE_DIR}/man/${name}.1.scd)

@@ -1,7 +1,6 @@
 add_library(gv_shared STATIC
   atomic_output.cpp
   camera.cpp
-  cli.cpp
   context.cpp
   error.cpp
   geometry_image_normals.cpp
@@ -19,8 +18,14 @@ add_library(gv_shared STATIC
 target_compile_options(gv_shared PRIVATE ${GV_WARNINGS})
 target_compile_definitions(gv_shared PRIVATE GV_VERSION="${PROJECT_VERSION}")
 target_include_directories(gv_shared PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(gv_shared PUBLIC CLI11::CLI11 nlohmann_json::nlohmann_json TBB::tbb Eigen3::Eigen
+target_link_libraries(gv_shared PUBLIC nlohmann_json::nlohmann_json TBB::tbb Eigen3::Eigen
   Threads::Threads)
 target_link_libraries(gv_shared PUBLIC OpenMeshCore)
+# The command line, for the tools' mains only (gv_add_tool links it): algorithms and formats read the
+# Context (context.h) and never see CLI11.
+add_library(gv_cli STATIC cli.cpp)
+target_compile_options(gv_cli PRIVATE ${GV_WARNINGS})
+target_compile_definitions(gv_cli PRIVATE GV_VERSION="${PROJECT_VERSION}")
+target_link_libraries(gv_cli PUBLIC gv_shared CLI11::CLI11)
 gv_add_library(gv_camera_colour SOURCES camera_colour.cpp visibility.cpp LIBS opencv_core)
 gv_add_library(gv_surface_view SOURCES surface_view.cpp LIBS opencv_core)

@@ -3,6 +3,7 @@ gv_add_unit_test(test_libshared SOURCES
   cli_test.cpp
   parallel_for_test.cpp
   point_mesh_distance_test.cpp
+  LIBS gv_cli
 )
 gv_add_unit_test(test_camera SOURCES camera_test.cpp LIBS opencv_core opencv_calib3d)
 gv_add_unit_test(test_mesh_topology SOURCES mesh_topology_test.cpp LIBS gv_format_mesh)

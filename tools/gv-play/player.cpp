@@ -212,7 +212,6 @@ struct Window {
 } // namespace
 
 int play(const PlayOptions& o) {
-  Timer total("total");
   std::optional<CameraChoice> camera;
   if (!o.camera.empty()) camera = parse_camera(o.camera);
   std::optional<Rig> rig;
