@@ -9,3 +9,7 @@ target_link_libraries(reconstruction_bench PRIVATE gv_hull gv_mc gv_mc_colour gv
   gv_format_voxel_volume opencv_imgcodecs)
 add_executable(remesh_bench remesh_bench.cpp)
 target_link_libraries(remesh_bench PRIVATE gv_remesh_colour gv_surface_view gv_sphmap gv_synth gv_diff gv_format_capture gv_format_mesh opencv_imgcodecs)
+# The measuring half of scripts/bench-sphmap: reference maps' figures, the actor ladder, body parts.
+add_executable(sphmap_bench sphmap_bench.cpp)
+target_compile_options(sphmap_bench PRIVATE ${GV_WARNINGS})
+target_link_libraries(sphmap_bench PRIVATE gv_sphmap gv_synth gv_format_mesh)
