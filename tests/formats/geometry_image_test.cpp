@@ -1,4 +1,5 @@
 #include "formats/geometry_image.h"
+#include "tests/scratch_dir.h"
 
 #include "libshared/error.h"
 #include "libshared/octahedral.h"
@@ -26,10 +27,7 @@ namespace {
 class GeometryImageFile : public ::testing::Test {
 protected:
   void SetUp() override {
-    dir = fs::temp_directory_path() /
-          ("gv-gim-" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
-    fs::remove_all(dir);
-    fs::create_directories(dir);
+    dir = gv::test::scratch_dir("gim-" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
   }
   void TearDown() override { fs::remove_all(dir); }
   std::string at(const std::string& name) const { return (dir / name).string(); }

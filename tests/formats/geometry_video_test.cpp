@@ -1,4 +1,5 @@
 #include "formats/geometry_video.h"
+#include "tests/scratch_dir.h"
 
 #include "libshared/error.h"
 #include "libshared/octahedral.h"
@@ -19,10 +20,7 @@ namespace {
 class GeometryVideoFile : public ::testing::Test {
 protected:
   void SetUp() override {
-    dir = fs::temp_directory_path() /
-          ("gv-gvid-" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
-    fs::remove_all(dir);
-    fs::create_directories(dir);
+    dir = gv::test::scratch_dir("gvid-" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
   }
   void TearDown() override { fs::remove_all(dir); }
   std::string at(const std::string& name) const { return (dir / name).string(); }

@@ -1,4 +1,5 @@
 #include "formats/motion_graph.h"
+#include "tests/scratch_dir.h"
 
 #include "libshared/error.h"
 
@@ -36,8 +37,7 @@ gv::MotionGraph small_graph() {
 }
 
 fs::path scratch(const std::string& name) {
-  auto dir = fs::temp_directory_path() / "gv-motion-graph-test";
-  fs::create_directories(dir);
+  static const fs::path dir = gv::test::scratch_dir("motion-graph-test");
   return dir / name;
 }
 

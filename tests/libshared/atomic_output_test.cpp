@@ -1,4 +1,5 @@
 #include "libshared/atomic_output.h"
+#include "tests/scratch_dir.h"
 
 #include "libshared/error.h"
 
@@ -13,10 +14,7 @@ namespace fs = std::filesystem;
 namespace {
 
 fs::path scratch(const std::string& name) {
-  auto dir = fs::temp_directory_path() / ("gv-atomic-" + name);
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
+  return gv::test::scratch_dir("atomic-" + name);
 }
 
 } // namespace

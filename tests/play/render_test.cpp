@@ -3,6 +3,7 @@
 // pixels whose rays meet the analytic sphere (IoU ≥ 0.99 at full size), at every level of detail, and
 // show its near side (back faces are culled by the clip's own orientation, also for an inside-out one).
 #include "tools/gv-play/content.h"
+#include "tests/scratch_dir.h"
 #include "tools/gv-play/renderer.h"
 #include "tools/gv-play/view.h"
 
@@ -30,8 +31,8 @@ const Eigen::Vector3d eye(2.6, -1.9, 1.6);
 // The sphere coloured red on the half that faces the test camera and blue on the far half; `inside_out`
 // mirrors the parameterization (x → −x), so that its triangles run clockwise seen from outside.
 std::string sphere_video(int N, bool inside_out = false) {
-  auto path = std::filesystem::temp_directory_path() /
-              ("gv-play-sphere-" + std::to_string(N) + (inside_out ? "-mirrored" : "") + ".avi");
+  static const std::filesystem::path dir = gv::test::scratch_dir("play-render-test");
+  auto path = dir / ("sphere-" + std::to_string(N) + (inside_out ? "-mirrored" : "") + ".avi");
   gv::GeometryImage g;
   g.size = N;
   for (int i = 0; i < N * N; ++i) {

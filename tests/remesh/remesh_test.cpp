@@ -1,6 +1,7 @@
 // gv-remesh's library: exact resampling of a mesh with an analytic
 // spherical map, the border identities after every step, relaxation without folds, and the merged mesh.
 #include "formats/mesh.h"
+#include "tests/scratch_dir.h"
 #include "libshared/mirror_sync.h"
 #include "libshared/octahedral.h"
 #include "libshared/octahedral_grid.h"
@@ -284,7 +285,8 @@ std::string write_ellipsoid(const std::string& name, std::size_t drop) {
   for (std::size_t f = drop; f < m.faces.size(); ++f)
     mesh.add_face(Mesh::VertexHandle(m.faces[f][0]), Mesh::VertexHandle(m.faces[f][1]), Mesh::VertexHandle(m.faces[f][2]));
   mesh.update_normals();
-  const std::string path = ::testing::TempDir() + name;
+  static const std::filesystem::path dir = gv::test::scratch_dir("remesh-test");
+  const std::string path = (dir / name).string();
   write_mesh(mesh, path);
   return path;
 }
