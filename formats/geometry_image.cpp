@@ -13,6 +13,7 @@
 #include <OpenEXR/ImfOutputFile.h>
 #include <OpenEXR/ImfStringAttribute.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <filesystem>
@@ -71,6 +72,22 @@ void add_slices(Imf::FrameBuffer& frame, const std::array<std::string, 3>& chann
     frame.insert(channels[k], Imf::Slice(Imf::FLOAT, origin + k * sizeof(float), x_stride, y_stride));
 }
 
+// Every channel that is not one of the vector attributes already read, as float N·N values.
+void add_further_channels(Imf::FrameBuffer& frame, const Imf::ChannelList& channels,
+                          const std::vector<std::string>& taken,
+                          std::map<std::string, std::vector<float>>& out, const Imath::Box2i& window, int N) {
+  for (auto c = channels.begin(); c != channels.end(); ++c) {
+    std::string name = c.name();
+    if (std::find(taken.begin(), taken.end(), name) != taken.end()) continue;
+    auto& values = out[name];
+    values.resize(static_cast<std::size_t>(N) * N);
+    auto* origin = reinterpret_cast<char*>(values.data()) -
+                   static_cast<std::ptrdiff_t>(window.min.x) * static_cast<std::ptrdiff_t>(sizeof(float)) -
+                   static_cast<std::ptrdiff_t>(window.min.y) * static_cast<std::ptrdiff_t>(sizeof(float) * N);
+    frame.insert(name, Imf::Slice(Imf::FLOAT, origin, sizeof(float), sizeof(float) * N));
+  }
+}
+
 } // namespace
 
 int GeometryImage::level() const {
@@ -79,6 +96,28 @@ int GeometryImage::level() const {
   int k = 0;
   while ((1 << k) < n) ++k;
   return k;
+}
+
+std::vector<Eigen::Vector3f> vector_channels(const GeometryImage& image, const std::string& layer) {
+  std::array<const std::vector<float>*, 3> axes{};
+  const char* names[] = {".X", ".Y", ".Z"};
+  for (int k = 0; k < 3; ++k) {
+    auto c = image.channels.find(layer + names[k]);
+    if (c == image.channels.end()) return {};
+    axes[k] = &c->second;
+  }
+  std::vector<Eigen::Vector3f> out(axes[0]->size());
+  for (std::size_t i = 0; i < out.size(); ++i) out[i] = {(*axes[0])[i], (*axes[1])[i], (*axes[2])[i]};
+  return out;
+}
+
+void set_vector_channels(GeometryImage& image, const std::string& layer, const std::vector<Eigen::Vector3f>& values) {
+  const char* names[] = {".X", ".Y", ".Z"};
+  for (int k = 0; k < 3; ++k) {
+    auto& c = image.channels[layer + names[k]];
+    c.resize(values.size());
+    for (std::size_t i = 0; i < values.size(); ++i) c[i] = values[i][k];
+  }
 }
 
 GeometryImage read_geometry_image(const std::string& path) {
@@ -121,6 +160,16 @@ GeometryImage read_geometry_image(const std::string& path) {
     auto r = find_channel(channels, {"R", "r"}), g = find_channel(channels, {"G", "g"}),
          b = find_channel(channels, {"B", "b"});
     if (r && g && b) add_slices(frame, {*r, *g, *b}, image.colour, window, image.size);
+    std::vector<std::string> taken(p->begin(), p->end());
+    if (auto n = find_vector(channels, "N")) taken.insert(taken.end(), n->begin(), n->end());
+    if (r && g && b) taken.insert(taken.end(), {*r, *g, *b});
+    add_further_channels(frame, channels, taken, image.channels, window, image.size);
+    for (auto a = header.begin(); a != header.end(); ++a) {
+      std::string name = a.name();
+      auto* value = dynamic_cast<const Imf::StringAttribute*>(&a.attribute());
+      if (value && name.rfind("gv:", 0) == 0 && name != "gv:units" && name != "gv:layout")
+        image.attributes[name.substr(3)] = value->value();
+    }
     file.setFrameBuffer(frame);
     try {
       file.readPixels(window.min.y, window.max.y);
@@ -155,6 +204,11 @@ void write_geometry_image(const GeometryImage& image, const std::string& path) {
   header.insert("gv:units", Imf::StringAttribute(image.units));
   header.insert("gv:layout", Imf::StringAttribute("octahedral"));
   header.insert("Software", Imf::StringAttribute(provenance()));
+  for (const auto& [name, value] : image.attributes) {
+    if (name.empty() || name == "units" || name == "layout" || name == "size" || name == "level")
+      throw Error(path, "attribute \"gv:" + name + "\" is not one the writer may take");
+    header.insert("gv:" + name, Imf::StringAttribute(value));
+  }
 
   // Positions in float32 straight from the image; normals and colours converted to half beforehand.
   Imf::FrameBuffer frame;
@@ -177,6 +231,13 @@ void write_geometry_image(const GeometryImage& image, const std::string& path) {
   };
   if (has_normal) add_half(image.normal, 0, {"N.X", "N.Y", "N.Z"});
   if (has_colour) add_half(image.colour, 3, {"R", "G", "B"});
+  for (const auto& [name, values] : image.channels) {
+    if (values.size() != count) throw Error(path, "channel " + name + ": value count does not match the size");
+    if (header.channels().findChannel(name)) throw Error(path, "channel " + name + " given twice");
+    header.channels().insert(name, Imf::Channel(Imf::FLOAT));
+    frame.insert(name, Imf::Slice(Imf::FLOAT, const_cast<char*>(reinterpret_cast<const char*>(values.data())),
+                                  sizeof(float), sizeof(float) * N));
+  }
 
   AtomicOutput output(path);
   try {

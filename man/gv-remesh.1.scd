@@ -51,8 +51,10 @@ closed Stanford bunny at 257×257: 89.7 and 81.8 dB fitted, 87.1 and 79.5 dB sam
 # OPTIONS
 
 *-o, --output* _FILE_
-	The geometry image, OpenEXR: P.X P.Y P.Z float, N.X N.Y N.Z half, and R G B half when the mesh has
-	vertex colours.
+	The geometry image, OpenEXR: P.X P.Y P.Z float, N.X N.Y N.Z half, R G B half when the mesh has
+	vertex colours, and M.X M.Y M.Z float when it has the "material" property (the rest-pose
+	coordinates of *gv-synth*(1)'s truth meshes, interpolated like the colours), so that a match
+	between two images can be judged point by point.
 
 *--ply* _FILE_
 	Also write the image's surface as a binary PLY mesh: one vertex per point of the sphere (mirrored
@@ -104,6 +106,13 @@ closed Stanford bunny at 257×257: 89.7 and 81.8 dB fitted, 87.1 and 79.5 dB sam
 
 *--exclude-camera* _NAME_
 	With *--capture*, leave this camera out of the colouring, so that its image can judge the result.
+
+*--material-from* _TRUTH.ply_
+	Give the image of a reconstructed surface the material coordinates of the frame's true surface
+	(*gv-synth*(1)'s _truth/MOTION/FRAME.ply_): each pixel takes the coordinate of the nearest point of
+	the truth, interpolated in its triangle, and its distance from it in the channel M.distance. Pixels
+	farther than 2 cm, the phantoms of the hull that no true point explains, are counted apart
+	(material_far_pixels in *--stats*, a note with *-v*); judge a match on the others.
 
 *-q, --quiet*, *-v, --verbose*, *--threads* _N_, *--stats* _FILE_, *-h, --help*, *--version*
 	As for every gv tool. *--stats* writes the timings (read, index, relax, resample, fit, write) and

@@ -137,6 +137,35 @@ TEST_F(GeometryImageFile, PositionsOnly) {
   EXPECT_EQ(back.position, g.position);
 }
 
+// Material coordinates, a correspondence and a match's header travel through the file unchanged: float32
+// channels under their own names, string attributes under "gv:".
+TEST_F(GeometryImageFile, FurtherChannelsAndAttributes) {
+  auto g = ellipsoid(9);
+  for (const char* name : {"M.X", "M.Y", "M.Z", "S.X"}) {
+    auto& values = g.channels[name];
+    for (std::size_t i = 0; i < g.position.size(); ++i) values.push_back(std::nextafter(0.1f * float(i), 1e9f) + name[2]);
+  }
+  g.attributes["match:rotation"] = "1 0 0 0 1 0 0 0 1";
+  g.attributes["match:energy"] = "12.5";
+  gv::write_geometry_image(g, at("a.exr"));
+  auto back = gv::read_geometry_image(at("a.exr"));
+  EXPECT_EQ(back.channels, g.channels);
+  EXPECT_EQ(back.attributes, g.attributes);
+  EXPECT_EQ(back.position, g.position);
+  gv::write_geometry_image(back, at("b.exr"));
+  EXPECT_EQ(read_bytes(at("a.exr")), read_bytes(at("b.exr")));
+
+  g.channels["M.X"].pop_back();
+  EXPECT_THROW(gv::write_geometry_image(g, at("c.exr")), gv::Error);
+  g.channels.erase("M.X");
+  g.channels["P.X"] = g.channels["M.Y"];
+  EXPECT_THROW(gv::write_geometry_image(g, at("c.exr")), gv::Error);
+  g.channels.erase("P.X");
+  g.attributes["layout"] = "flat";
+  EXPECT_THROW(gv::write_geometry_image(g, at("c.exr")), gv::Error);
+  EXPECT_FALSE(fs::exists(at("c.exr")));
+}
+
 TEST_F(GeometryImageFile, OtherSpellings) {
   write_raw(at("lower.exr"), 5, 5, {"P.x", "P.y", "P.z"}, 1.5f);
   write_raw(at("bare.exr"), 5, 5, {"Px", "Py", "Pz", "Nx", "Ny", "Nz"}, 2.5f);

@@ -8,6 +8,7 @@
 #include "libshared/surface_view.h"
 #include "tests/remesh/synth_frame.h"
 #include "tools/gv-remesh/colour.h"
+#include "tools/gv-remesh/truth_material.h"
 #include "tools/gv-synth/synth.h"
 
 #include <gtest/gtest.h>
@@ -82,6 +83,48 @@ TEST(LimbTips, NoneLost) {
       EXPECT_LT(d[t], 0.01) << motion << " " << tips[t].name;
     }
   }
+}
+
+// The image of a true surface carries its material coordinates; given back from the same truth by nearest
+// point (what a reconstructed surface's image gets), they agree, and pixels pushed off the surface by
+// more than 2 cm, as a hull's phantoms are, are the ones counted apart. Measured mean 2.0 mm at this 65²
+// size: the fitted positions leave the mesh between its samples, and a few pixels in the fingers find the
+// neighbouring finger nearer (max 25 mm).
+TEST(Material, CarriedAndTakenFromTruth) {
+  synth::Actor actor = synth::make_actor(1, 0.02);
+  Mesh frame = testing::mapped_frame(actor, "walk");
+  RemeshOptions options;
+  options.size = 65;
+  GeometryImage image = remesh(spherical_mesh(frame, "walk", false), options);
+  const auto carried = vector_channels(image, "M");
+  ASSERT_EQ(carried.size(), image.position.size());
+  for (std::size_t i = 0; i < carried.size(); ++i)
+    ASSERT_EQ(carried[i], carried[static_cast<std::size_t>(octahedral_mirror(static_cast<int>(i), 65))]);
+
+  const fs::path truth = fs::temp_directory_path() / ("gv-remesh-material-" + std::to_string(getpid()) + ".ply");
+  write_mesh(frame, truth.string());
+  const RawMesh raw = read_raw_mesh(truth.string());
+  fs::remove(truth);
+  GeometryImage taken = image;
+  const std::vector<std::size_t> phantoms = {32 * 65 + 32, 20 * 65 + 40, 40 * 65 + 12};
+  for (std::size_t p : phantoms) taken.position[p] += 0.05f * taken.normal[p];
+  TruthMaterial report = material_from_truth(taken, raw, "truth");
+  EXPECT_EQ(report.far, static_cast<long>(phantoms.size()));
+  const auto given = vector_channels(taken, "M");
+  const auto& distance = taken.channels.at("M.distance");
+  double sum = 0, worst = 0;
+  long near = 0;
+  for (std::size_t i = 0; i < given.size(); ++i) {
+    if (distance[i] > 0.02f) {
+      EXPECT_NE(std::find(phantoms.begin(), phantoms.end(), i), phantoms.end()) << i;
+      continue;
+    }
+    double e = (given[i] - carried[i]).norm();
+    sum += e, worst = std::max(worst, e), ++near;
+  }
+  std::cout << "material from truth against carried: mean " << 1000 * sum / near << " mm, max " << 1000 * worst << " mm\n";
+  EXPECT_LT(sum / near, 0.003);
+  EXPECT_LT(report.mean_distance, 0.002);
 }
 
 } // namespace

@@ -8,6 +8,7 @@
 #include "libshared/stats.h"
 #include "tools/gv-remesh/colour.h"
 #include "tools/gv-remesh/remesh.h"
+#include "tools/gv-remesh/truth_material.h"
 
 #include <sstream>
 
@@ -15,7 +16,7 @@ namespace {
 
 struct Options {
   std::string input, output, ply;
-  std::string capture, motion, exclude_camera;
+  std::string capture, motion, exclude_camera, material_from;
   int frame = -1;
   gv::remesh::RemeshOptions remesh;
 };
@@ -45,6 +46,14 @@ int run(const Options& o) {
     gv::Timer colour_timer("colour");
     long seen = gv::remesh::colour_from_cameras(image, cameras, images, exclude);
     s["pixels_seen"] = seen;
+  }
+  if (!o.material_from.empty()) {
+    gv::Timer timer("material");
+    auto truth = gv::read_raw_mesh(o.material_from);
+    auto report = gv::remesh::material_from_truth(image, truth, o.material_from);
+    s["material_far_pixels"] = report.far;
+    s["material_mean_distance"] = report.mean_distance;
+    gv::note(o.material_from + ": " + std::to_string(report.far) + " pixels farther than 2 cm from the truth");
   }
   s["vertices"] = mesh.position.size();
   s["faces"] = mesh.faces.size();
@@ -87,6 +96,9 @@ int main(int argc, char** argv) {
   app.add_option("--capture", o.capture, "Colour each pixel from this capture tree's cameras");
   app.add_option("--motion", o.motion, "With --capture, the motion");
   app.add_option("--frame", o.frame, "With --capture, the frame")->check(CLI::Range(0, 1000000));
+  app.add_option("--material-from", o.material_from,
+                 "Give each pixel the material coordinate (M.X M.Y M.Z) of the nearest point of this true "
+                 "surface (gv-synth's truth/MOTION/FRAME.ply), its distance in M.distance");
   app.add_option("--exclude-camera", o.exclude_camera, "With --capture, leave this camera out (to judge the colour)");
   return cli.run(argc, argv, [&] { return run(o); });
 }

@@ -110,11 +110,14 @@ SphericalMesh spherical_mesh(const Mesh& mesh, const std::string& path, bool col
   OpenMesh::VPropHandleT<OpenMesh::Vec3d> handle;
   if (!mesh.get_property_handle(handle, kSphereProperty))
     throw Error(path, "no \"sphere\" property (make it with gv-sphmap)");
+  OpenMesh::VPropHandleT<OpenMesh::Vec3d> material_handle;
+  mesh.get_property_handle(material_handle, kMaterialProperty);
   SphericalMesh m;
   for (auto v : mesh.vertices()) {
     m.sphere.push_back(unit_sphere_direction(mesh.property(handle, v), static_cast<std::size_t>(v.idx()), path));
     m.position.push_back(vec(mesh.point(v)));
     m.normal.push_back(unit_normal(mesh.normal(v)));
+    if (material_handle.is_valid()) m.material.push_back(vec(mesh.property(material_handle, v)));
     if (colours) {
       auto c = mesh.color(v);
       m.colour.emplace_back(c[0] / 255.0f, c[1] / 255.0f, c[2] / 255.0f);
@@ -147,6 +150,7 @@ SphericalMesh read_spherical_mesh(const std::string& path) {
     m.position[v] = vec(raw.points[v]);
     m.normal[v] = unit_normal(raw.normals[v]);
   }
+  for (const auto& x : raw.material) m.material.push_back(vec(x));
   m.colour.reserve(raw.colours.size());
   for (const auto& c : raw.colours) m.colour.emplace_back(c[0] / 255.0f, c[1] / 255.0f, c[2] / 255.0f);
   m.faces = std::move(raw.faces);
@@ -198,6 +202,7 @@ GeometryImage resample(const SphericalMesh& mesh, const SphereLocator& locator,
   image.position.resize(pixels);
   image.normal.resize(pixels);
   if (!mesh.colour.empty()) image.colour.resize(pixels);
+  std::vector<Eigen::Vector3f> material(mesh.material.empty() ? 0 : pixels);
   // Row by row, each pixel's search starting from its left neighbour's triangle; mirrored border pixels
   // are copied from their representative afterwards.
   parallel_for(static_cast<std::size_t>(N), [&](std::size_t r) {
@@ -215,11 +220,17 @@ GeometryImage resample(const SphericalMesh& mesh, const SphereLocator& locator,
       if (!mesh.colour.empty())
         image.colour[i] = w.cast<float>()[0] * mesh.colour[t[0]] + w.cast<float>()[1] * mesh.colour[t[1]] +
                           w.cast<float>()[2] * mesh.colour[t[2]];
+      if (!material.empty())
+        material[i] = (w[0] * mesh.material[t[0]] + w[1] * mesh.material[t[1]] + w[2] * mesh.material[t[2]]).cast<float>();
     }
   });
   mirror_sync(image.position, N);
   mirror_sync(image.normal, N);
   if (!image.colour.empty()) mirror_sync(image.colour, N);
+  if (!material.empty()) {
+    mirror_sync(material, N);
+    set_vector_channels(image, "M", material);
+  }
   return image;
 }
 

@@ -15,10 +15,10 @@
 
 namespace gv::remesh {
 
-// The mesh as arrays: #V positions, unit sphere directions and unit normals, #V colours or none, #F
-// triangles.
+// The mesh as arrays: #V positions, unit sphere directions and unit normals, #V colours or none, #V
+// material coordinates (gv-synth's truth) or none, #F triangles.
 struct SphericalMesh {
-  std::vector<Eigen::Vector3d> position, sphere, normal;
+  std::vector<Eigen::Vector3d> position, sphere, normal, material;
   std::vector<Eigen::Vector3f> colour;
   std::vector<std::array<int, 3>> faces;
 };
@@ -59,7 +59,8 @@ std::vector<Eigen::Vector3d> image_directions(const SphericalMesh& mesh, const S
                                               const RemeshOptions& options);
 
 // The geometry image sampled at the given directions (N·N, row by row): at each pixel the position,
-// normal and colour interpolated barycentrically in the mesh triangle that holds its direction.
+// normal, colour and material coordinates (channels M.X M.Y M.Z) interpolated barycentrically in the
+// mesh triangle that holds its direction.
 GeometryImage resample(const SphericalMesh& mesh, const SphereLocator& locator,
                        const std::vector<Eigen::Vector3d>& direction, int N);
 
