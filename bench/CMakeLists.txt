@@ -9,3 +9,6 @@ target_link_libraries(reconstruction_bench PRIVATE gv_hull gv_mc gv_mc_colour gv
   gv_format_voxel_volume opencv_imgcodecs)
 add_executable(remesh_bench remesh_bench.cpp)
 target_link_libraries(remesh_bench PRIVATE gv_remesh_colour gv_surface_view gv_sphmap gv_synth gv_diff gv_format_capture gv_format_mesh opencv_imgcodecs)
+add_executable(match_error match_error.cpp)
+target_compile_options(match_error PRIVATE ${GV_WARNINGS})
+target_link_libraries(match_error PRIVATE gv_format_geometry_image)

@@ -1,0 +1,1 @@
+gv_add_unit_test(match_test SOURCES match_test.cpp LIBS gv_match gv_remesh gv_sphmap gv_synth gv_format_geometry_image gv_format_mesh)
