@@ -18,24 +18,27 @@ transitions) and a clip made consistent.
 
 Each image is a mesh on the sphere: one vertex per pixel (the border pixels the octahedral fold
 identifies are one vertex), at the canonical direction of the octahedron 1-to-4 subdivided with new
-vertices at the normalised edge midpoints, whose levels are nested. The source's vertices s_i are moved
-on the sphere to minimise
-
-	E = (1-λ)[E_disparity(W) + E_deform(S, W)] + λ E_density(S) / T²
-
-by turns over the fuzzy correspondence W (each row w_ij ∝ exp(-E_ij), E_ij = |x_i-x_j|²/σx² +
-|n_i-n_j|²/σn² + |c_i-c_j|²/σc² + |s_i-s_j|²/T², computed about the row's least energy and cut at 3T)
-and over the vertices (s_i moved to the normalised (1-λ)Σ_j w_ij s_j + λ r_i, r_i Eq. 3's
+vertices at the normalised edge midpoints, whose levels are nested. The source's vertices s\_i are moved
+on the sphere to minimise E = (1-λ)(E\_disparity(W) + E\_deform(S, W)) + λ E\_density(S) / T² by turns over the fuzzy correspondence W (each row w\_ij ∝ exp(-E\_ij), with
+E\_ij = |x\_i-x\_j|²/σx² + |n\_i-n\_j|²/σn² + |c\_i-c\_j|²/σc² + |s\_i-s\_j|²/T², computed about the row's least energy and cut at 3T)
+and over the vertices (s\_i moved to the normalised (1-λ)Σ\_j w\_ij s\_j + λ r\_i, r\_i Eq. 3's
 density-weighted ring mean), coarse to fine over the levels, T each level's mean edge length, until no
 vertex moves further than ε. Positions are compared about each surface's area-weighted centroid.
 
 Beyond the paper: a global rotation is found first, the free energy of the rotation evaluated for
 rotations spread evenly over SO(3) at a coarse level and the best refined by Kabsch steps (proper
-rotations only: a mirror match is impossible); a rest term (the Laplacian coordinate of the rotated
-canonical mesh) makes an exact match a fixed point of the regulariser; each move is clamped to the
-kernel of the vertex's ring with a floor on every triangle's area, so that no triangle is ever inverted;
-and vertices move in four colour classes (row and column parity) that share no triangle, each class in
-parallel, so that the result is the same for any thread count.
+rotations only: a mirror match is impossible); a rest term (each vertex's Laplacian coordinate in the
+level's starting mesh: the rotated canonical mesh at the first level, the coarser level's result
+subdivided after it) makes an exact match a fixed point of the regulariser and lets each level keep
+what the coarser ones found; each move is clamped to the kernel of the vertex's ring with a floor on
+every triangle's area (5 % of its canonical orientation determinant), so that no triangle is ever
+inverted; and vertices move in four colour classes (row and column parity) that share no triangle, each
+class in parallel, so that the result is the same for any thread count. Targets are taken two levels
+finer than the moving vertices, so that a coarse vertex is not pulled onto the nearest of its own
+level's samples. Past the 17×17 level, the smooth part of the displacement between the matched points
+(the soft-assigned target position minus the source's, averaged over rings) is carried with the
+source's positions, and σx shrinks with T (to a tenth at the finest level): a limb that moved between
+two frames is compared where it now is, and the finer levels fit what is left.
 
 _MATCHED_ holds the source's positions, normals and colours and every further channel of _SOURCE_
 (material coordinates M.X M.Y M.Z among them) at the target's pixels, and the correspondence itself:
@@ -66,7 +69,8 @@ size) are matched on the 257×257 grid and resampled back. Seams hold exactly.
 	A level ends when no vertex moved further than ε on the unit sphere. Default 0.0001.
 
 *--max-iterations* _K_
-	Iterations per level at most. Default 60.
+	Iterations per level at most: the few vertices that oscillate about their optimum would hold a level
+	for 100 or more. Default 30 (60 measured 0.1 mm better on consecutive walk frames, for twice the time).
 
 *--levels* _K_
 	Match on the finest K levels only (0, the default: all, from the octahedron; 1 with *--init*).

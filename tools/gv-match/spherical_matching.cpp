@@ -251,16 +251,17 @@ double kernel_step(const Level& L, std::size_t v, const Eigen::Vector3d& s, cons
 
 struct LevelState {
   std::vector<Eigen::Vector3d> s;
-  Eigen::Matrix3d rest_rotation;
 };
 
-// The rest term: the Laplacian coordinate of each vertex in the rotated canonical mesh, with Eq. 3's
-// weights there; added to the ring mean (carried to s_i by the rotation taking the rest position to it),
-// it makes the undeformed grid a fixed point of the regulariser.
-std::vector<Eigen::Vector3d> rest_laplacian(const Level& L) {
-  const auto w = inverse_density(L, L.canonical);
-  std::vector<Eigen::Vector3d> out(L.canonical.size());
-  for (std::size_t v = 0; v < out.size(); ++v) out[v] = L.canonical[v] - ring_mean(L, v, L.canonical, w);
+// The rest term: the Laplacian coordinate of each vertex in the level's rest mesh, with Eq. 3's weights
+// there; added to the ring mean (carried to s_i by the rotation taking the rest position to it), it makes
+// the rest mesh a fixed point of the regulariser. The rest mesh is the level's start: the rotated
+// canonical mesh at the first level, the coarser level's result subdivided after it, so that each level
+// keeps the deformation the coarser ones found and the regulariser resists only what is new.
+std::vector<Eigen::Vector3d> rest_laplacian(const Level& L, const std::vector<Eigen::Vector3d>& rest) {
+  const auto w = inverse_density(L, rest);
+  std::vector<Eigen::Vector3d> out(rest.size());
+  for (std::size_t v = 0; v < out.size(); ++v) out[v] = rest[v] - ring_mean(L, v, rest, w);
   return out;
 }
 
@@ -319,15 +320,15 @@ double match_level(const Level& L, const std::vector<Feature>& source_all, const
       f.head<3>() = (f.head<3>() + d[v]) * t.sharpen;
     }
   }
-  const auto rest = rest_laplacian(L);
+  const std::vector<Eigen::Vector3d> at_start = state.s;
+  const auto rest = rest_laplacian(L, at_start);
   auto& s = state.s;
   std::vector<double> move(s.size(), 0);
   report.level = L.level;
   report.vertices = static_cast<int>(s.size());
   auto regularised = [&](std::size_t v, const std::vector<double>& w) {
-    const Eigen::Vector3d at_rest = state.rest_rotation * L.canonical[v];
-    const Eigen::Quaterniond carry = Eigen::Quaterniond::FromTwoVectors(at_rest, s[v]);
-    return Eigen::Vector3d(ring_mean(L, v, s, w) + carry * (state.rest_rotation * rest[v]));
+    const Eigen::Quaterniond carry = Eigen::Quaterniond::FromTwoVectors(at_start[v], s[v]);
+    return Eigen::Vector3d(ring_mean(L, v, s, w) + carry * rest[v]);
   };
   // Only vertices that moved, or beside one that moved, by ε in the last iteration are worth another
   // update: at the finest levels most settle within a few iterations while a few keep going.
@@ -403,15 +404,6 @@ std::vector<Feature> features(const SurfaceSamples& x, const OctahedralGrid& gri
   return f;
 }
 
-Eigen::Matrix3d kabsch(const std::vector<Eigen::Vector3d>& from, const std::vector<Eigen::Vector3d>& to) {
-  Eigen::Matrix3d H = Eigen::Matrix3d::Zero();
-  for (std::size_t v = 0; v < from.size(); ++v) H += from[v] * to[v].transpose();
-  Eigen::JacobiSVD<Eigen::Matrix3d> svd(H, Eigen::ComputeFullU | Eigen::ComputeFullV);
-  Eigen::Matrix3d D = Eigen::Matrix3d::Identity();
-  D(2, 2) = (svd.matrixV() * svd.matrixU().transpose()).determinant() < 0 ? -1 : 1;
-  return svd.matrixV() * D * svd.matrixU().transpose();
-}
-
 } // namespace
 
 std::vector<Eigen::Vector3d> canonical_directions(int M) {
@@ -451,7 +443,6 @@ std::vector<Eigen::Vector3d> match_spheres(const SurfaceSamples& source, const S
   first = std::max(first, 0);
   if (init) {
     source_f = features(source, top_grid, normals, colours, 0, o);
-    state.rest_rotation = kabsch(canonical, *init);
     const Level& L = levels[static_cast<std::size_t>(first)];
     for (std::size_t v = 0; v < L.canonical.size(); ++v) state.s.push_back((*init)[static_cast<std::size_t>(L.top_vertex[v])]);
   } else {
@@ -468,7 +459,6 @@ std::vector<Eigen::Vector3d> match_spheres(const SurfaceSamples& source, const S
         source_f = std::move(f);
       }
     }
-    state.rest_rotation = report.rotation;
     for (const auto& u : levels[static_cast<std::size_t>(first)].canonical) state.s.push_back(report.rotation * u);
   }
 
@@ -479,10 +469,11 @@ std::vector<Eigen::Vector3d> match_spheres(const SurfaceSamples& source, const S
     // shrinks with T, to a tenth at most.
     const int carried = std::max(0, l - 3);
     const double sharpen = carried > 0 ? std::min(10.0, levels[3].temperature / L.temperature) : 1;
-    // Targets at the finest level whatever the moving level: a coarse vertex then finds the target's
-    // surface where it truly is, not at the nearest of a coarse level's samples (the sub-sample bias of
-    // MATCHING.md §4), and the cost stays even over the levels (vertices × targets within 3T ∝ 4^l · T²).
-    const int target_level = top;
+    // Targets two levels finer than the moving vertices (up to the finest), so that a vertex finds the
+    // target's surface near where it truly is rather than at the nearest of its own level's samples (the
+    // sub-sample bias of MATCHING.md §4). On walk frames 1 onto 0 at 257²: 9.3 mm mean one level finer,
+    // 8.6 two, 8.3 three, for 4.5, 5.3 and 6.0 s of CPU.
+    const int target_level = std::min(l + 2, top);
     Targets t = make_targets(levels[static_cast<std::size_t>(target_level)], target_f, L.temperature, sharpen);
     t.passes = carried > 0 ? std::min(128, 2 << (2 * (carried - 1))) : 0;
     LevelReport level;

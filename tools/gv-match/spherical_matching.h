@@ -24,7 +24,7 @@ struct MatchOptions {
   double sigma_n = 0.5;    // σn: normals, the chord of 30°
   double sigma_c = 50;     // σc, on 0..255 colours
   double epsilon = 1e-4;   // a level ends when no vertex moves further than this on the unit sphere
-  int max_iterations = 60; // per level, for the few vertices that oscillate about their optimum
+  int max_iterations = 30; // per level, for the few vertices that oscillate about their optimum (60: 0.1 mm better, twice the time)
   int levels = 0;          // levels matched, the finest ones; 0 = all, from the octahedron
   int yaw_search = 1;      // K hypotheses of the source turned about the vertical (z) by 2πk/K
   int rotations = 512;     // rotations of the global search
