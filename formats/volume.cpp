@@ -95,7 +95,7 @@ void check_file(const std::string& path) {
   char magic[8] = {};
   in.read(magic, sizeof magic);
   if (!in || std::memcmp(magic, "\x20\x42\x44\x56\0\0\0\0", 8) != 0) {
-    throw Error(path, "not an OpenVDB file" + file_kind(std::string_view(magic, in.gcount())));
+    throw Error(path, "not an OpenVDB file" + file_kind_note(std::string_view(magic, static_cast<std::size_t>(in.gcount()))));
   }
   if (size < kUuidOffset + kUuidLength) throw Error(path, "truncated: the OpenVDB header is incomplete");
   check_layout(path, in, size);
@@ -217,6 +217,13 @@ void write_volume(const Volume& volume, const std::string& path) {
     file.close();
   } catch (const std::exception& e) {
     throw Error(path, std::string("cannot write: ") + e.what());
+  }
+  // OpenVDB's stream does not report a failed write (a full disk, a file-size limit): the file it leaves
+  // is short, which its own table of contents shows.
+  try {
+    check_file(output.temp_path().string());
+  } catch (const Error&) {
+    throw Error(path, "cannot write: the file came out short (no space left, or a file-size limit)");
   }
   stabilize_uuid(output.temp_path().string(), path);
   output.commit();

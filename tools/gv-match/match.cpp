@@ -1,11 +1,13 @@
 #include "tools/gv-match/match.h"
 
+#include "libshared/canonical_directions.h"
 #include "libshared/error.h"
 #include "libshared/octahedral.h"
+#include "libshared/octahedral_grid.h"
+#include "libshared/octahedral_representative.h"
 #include "libshared/parallel_for.h"
+#include "libshared/sphere_locator.h"
 #include "libshared/stats.h"
-#include "tools/gv-remesh/octahedral_grid.h"
-#include "tools/gv-remesh/sphere_locator.h"
 
 #include <Eigen/Geometry>
 
@@ -18,7 +20,7 @@
 namespace gv::match {
 namespace {
 
-using remesh::OctahedralGrid;
+
 
 bool valid_size(int N) {
   if (N == 255) return true;
@@ -124,7 +126,7 @@ void check_image(const GeometryImage& g, const std::string& path) {
   long broken = 0;
   int first = -1;
   for (int i = 0; i < N * N; ++i) {
-    const int r = remesh::octahedral_representative(i, N);
+    const int r = octahedral_representative(i, N);
     if ((g.position[static_cast<std::size_t>(i)] - g.position[static_cast<std::size_t>(r)]).norm() > tolerance) {
       if (first < 0) first = i;
       ++broken;
@@ -151,7 +153,7 @@ std::vector<Eigen::Vector3d> invert_correspondence(const GeometryImage& init, co
                                                    const OctahedralGrid& top, const std::vector<Eigen::Vector3d>& canonical) {
   const auto S = vector_channels(init, "S");
   if (S.empty()) throw Error(path, "no correspondence channels (S.X S.Y S.Z): not made by gv-match");
-  const OctahedralGrid grid = remesh::octahedral_grid(init.size);
+  const OctahedralGrid grid = octahedral_grid(init.size);
   const auto target_canonical = canonical_at(grid, top, canonical);
   std::vector<Eigen::Vector3d> from(static_cast<std::size_t>(grid.vertices()));
   for (std::size_t v = 0; v < from.size(); ++v) {
@@ -159,7 +161,7 @@ std::vector<Eigen::Vector3d> invert_correspondence(const GeometryImage& init, co
     if (!(std::abs(from[v].norm() - 1) < 1e-3)) throw Error(path, "its correspondence holds a point off the unit sphere");
     from[v].normalize();
   }
-  remesh::SphereLocator locator(from, grid.triangles);
+  SphereLocator locator(from, grid.triangles);
   std::vector<Eigen::Vector3d> s(canonical.size());
   parallel_for(s.size(), [&](std::size_t v) {
     const auto hit = locator.locate(canonical[v]);
@@ -214,7 +216,7 @@ GeometryImage match_images(const NamedImage& source, const NamedImage& target, c
   if (source.image.units != target.image.units)
     throw Error(source.path, "units \"" + source.image.units + "\", the target's \"" + target.image.units + "\"");
   const int M = source.image.size == 255 || target.image.size == 255 ? 257 : std::max(source.image.size, target.image.size);
-  const OctahedralGrid top = remesh::octahedral_grid(M);
+  const OctahedralGrid top = octahedral_grid(M);
   const auto canonical = canonical_directions(M);
   std::vector<Eigen::Vector3d> start;
   if (init) {
@@ -233,9 +235,9 @@ GeometryImage match_images(const NamedImage& source, const NamedImage& target, c
   // Every pixel of the target at its canonical direction, located in the deformed source.
   Timer timer("output");
   const int N = target.image.size;
-  const OctahedralGrid out_grid = remesh::octahedral_grid(N);
+  const OctahedralGrid out_grid = octahedral_grid(N);
   const auto direction = canonical_at(out_grid, top, canonical);
-  remesh::SphereLocator locator(s, top.triangles);
+  SphereLocator locator(s, top.triangles);
   const auto V = static_cast<std::size_t>(out_grid.vertices());
   std::vector<std::array<int, 3>> corner(V);
   std::vector<Eigen::Vector3d> weight(V);

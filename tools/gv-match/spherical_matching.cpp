@@ -1,10 +1,11 @@
 #include "tools/gv-match/spherical_matching.h"
 
+#include "libshared/canonical_directions.h"
+#include "libshared/octahedral_grid.h"
+#include "libshared/octahedral_subdivide.h"
 #include "libshared/parallel_for.h"
 #include "libshared/stats.h"
 #include "tools/gv-match/target_index.h"
-#include "tools/gv-remesh/octahedral_grid.h"
-#include "tools/gv-remesh/relax.h"
 
 #include <Eigen/Geometry>
 #include <Eigen/SVD>
@@ -17,7 +18,7 @@
 namespace gv::match {
 namespace {
 
-using remesh::OctahedralGrid;
+
 using Feature = Eigen::Matrix<double, 9, 1>;
 
 // A row of W with no target within the cut still has this energy, so that a vertex whose surface has no
@@ -48,7 +49,7 @@ Level make_level(int level, int M, const OctahedralGrid& top, const std::vector<
   Level L;
   L.level = level;
   const int N = (1 << (level + 1)) + 1, step = (M - 1) / (N - 1);
-  L.grid = remesh::octahedral_grid(N);
+  L.grid = octahedral_grid(N);
   const int V = L.grid.vertices();
   L.canonical.resize(static_cast<std::size_t>(V));
   L.top_vertex.resize(static_cast<std::size_t>(V));
@@ -406,20 +407,9 @@ std::vector<Feature> features(const SurfaceSamples& x, const OctahedralGrid& gri
 
 } // namespace
 
-std::vector<Eigen::Vector3d> canonical_directions(int M) {
-  OctahedralGrid grid = remesh::octahedral_grid(3);
-  auto s = remesh::regular_directions(grid);
-  while (grid.N < M) {
-    OctahedralGrid finer = remesh::octahedral_grid(2 * grid.N - 1);
-    s = remesh::subdivide(grid, s, finer);
-    grid = std::move(finer);
-  }
-  return s;
-}
-
 long inverted_triangles(const std::vector<Eigen::Vector3d>& s, int M) {
   long count = 0;
-  for (const auto& t : remesh::octahedral_grid(M).triangles)
+  for (const auto& t : octahedral_grid(M).triangles)
     if (!(s[static_cast<std::size_t>(t[0])].dot(s[static_cast<std::size_t>(t[1])].cross(s[static_cast<std::size_t>(t[2])])) > 0))
       ++count;
   return count;
@@ -428,7 +418,7 @@ long inverted_triangles(const std::vector<Eigen::Vector3d>& s, int M) {
 std::vector<Eigen::Vector3d> match_spheres(const SurfaceSamples& source, const SurfaceSamples& target, int M,
                                            const MatchOptions& o, MatchReport& report,
                                            const std::vector<Eigen::Vector3d>* init) {
-  const OctahedralGrid top_grid = remesh::octahedral_grid(M);
+  const OctahedralGrid top_grid = octahedral_grid(M);
   const auto canonical = canonical_directions(M);
   const int top = level_of(M);
   std::vector<Level> levels;
@@ -464,7 +454,7 @@ std::vector<Eigen::Vector3d> match_spheres(const SurfaceSamples& source, const S
 
   for (int l = first; l <= top; ++l) {
     const Level& L = levels[static_cast<std::size_t>(l)];
-    if (l > first) state.s = remesh::subdivide(levels[static_cast<std::size_t>(l - 1)].grid, state.s, L.grid);
+    if (l > first) state.s = octahedral_subdivide(levels[static_cast<std::size_t>(l - 1)].grid, state.s, L.grid);
     // Past level 3 (the 17×17 grid, limbs a few vertices across) the displacement is carried and σx
     // shrinks with T, to a tenth at most.
     const int carried = std::max(0, l - 3);

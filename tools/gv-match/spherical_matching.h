@@ -62,10 +62,6 @@ std::vector<Eigen::Vector3d> match_spheres(const SurfaceSamples& source, const S
                                            const MatchOptions& options, MatchReport& report,
                                            const std::vector<Eigen::Vector3d>* init = nullptr);
 
-// The canonical direction of every vertex of the M×M grid (M = 2^k + 1): the octahedron 1-to-4
-// subdivided k−1 times with new vertices at the normalised edge midpoints, nested level to level.
-std::vector<Eigen::Vector3d> canonical_directions(int M);
-
 // Triangles of the M×M grid whose orientation determinant is not positive.
 long inverted_triangles(const std::vector<Eigen::Vector3d>& s, int M);
 
