@@ -1,6 +1,7 @@
 add_library(gv_shared STATIC
   atomic_output.cpp
   camera.cpp
+  canonical_directions.cpp
   context.cpp
   error.cpp
   geometry_image_normals.cpp
@@ -9,6 +10,7 @@ add_library(gv_shared STATIC
   octahedral.cpp
   octahedral_grid.cpp
   octahedral_pyramid.cpp
+  octahedral_subdivide.cpp
   octahedral_representative.cpp
   point_mesh_distance.cpp
   progress.cpp

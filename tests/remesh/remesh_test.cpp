@@ -6,6 +6,7 @@
 #include "libshared/octahedral.h"
 #include "libshared/octahedral_grid.h"
 #include "libshared/octahedral_representative.h"
+#include "libshared/octahedral_subdivide.h"
 #include "libshared/sphere_locator.h"
 #include "tools/gv-diff/diff.h"
 #include "tools/gv-remesh/colour_fill.h"
@@ -113,7 +114,7 @@ TEST(Relax, FollowsTheDensityWithoutFolds) {
 // the regular 5×5 grid subdivided up to 33 stays within a degree of the regular 33 grid.
 TEST(Relax, SubdivideSplitsEveryEdge) {
   OctahedralGrid coarse = octahedral_grid(17), fine = octahedral_grid(33);
-  auto s = subdivide(coarse, regular_directions(coarse), fine);
+  auto s = octahedral_subdivide(coarse, regular_directions(coarse), fine);
   ASSERT_EQ(static_cast<int>(s.size()), fine.vertices());
   auto regular = regular_directions(fine);
   for (int p = 0; p < 17 * 17; ++p) {

@@ -36,11 +36,6 @@ std::vector<Eigen::Vector3d> relax_grid(const OctahedralGrid& grid, std::vector<
 // The directions of the regular grid (octahedral_direction at each vertex's pixel).
 std::vector<Eigen::Vector3d> regular_directions(const OctahedralGrid& grid);
 
-// The 1-to-4 subdivision of `coarse`'s directions onto `fine` (fine.N = 2·coarse.N − 1): even pixels keep
-// the coarse vertex, the others take the normalised midpoint of the coarse edge they split.
-std::vector<Eigen::Vector3d> subdivide(const OctahedralGrid& coarse, const std::vector<Eigen::Vector3d>& directions,
-                                       const OctahedralGrid& fine);
-
 // The grid of size N (2^k + 1) relaxed coarse to fine: `options.iterations` at every level from 5×5 up.
 std::vector<Eigen::Vector3d> relax_coarse_to_fine(const OctahedralGrid& grid, const SphereLocator& locator,
                                                   const std::vector<std::array<int, 3>>& F,
