@@ -9,6 +9,7 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "" FORCE)
 endif()
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
+include(gv_sanitize)
 # Debian's libopenvdb-dev ships FindOpenVDB.cmake in a folder of its own.
 file(GLOB gv_openvdb_module_dir LIST_DIRECTORIES true /usr/lib/*/cmake/OpenVDB /usr/local/lib/cmake/OpenVDB)
 list(APPEND CMAKE_MODULE_PATH ${gv_openvdb_module_dir})

@@ -22,6 +22,7 @@ extern "C" {
 #include <memory>
 #include <mutex>
 #include <type_traits>
+#include <vector>
 
 namespace fs = std::filesystem;
 
@@ -42,6 +43,8 @@ const char* const video_extensions[] = {".avi", ".mkv", ".mp4"};
 struct Libav {
   decltype(&::av_strerror) av_strerror;
   decltype(&::av_log_set_level) av_log_set_level;
+  decltype(&::av_dict_set) av_dict_set;
+  decltype(&::av_dict_free) av_dict_free;
   decltype(&::av_frame_alloc) av_frame_alloc;
   decltype(&::av_frame_free) av_frame_free;
   decltype(&::av_frame_unref) av_frame_unref;
@@ -85,6 +88,8 @@ const Libav& libav(const fs::path& path) {
     };
     bind(util, "av_strerror", l.av_strerror);
     bind(util, "av_log_set_level", l.av_log_set_level);
+    bind(util, "av_dict_set", l.av_dict_set);
+    bind(util, "av_dict_free", l.av_dict_free);
     bind(util, "av_frame_alloc", l.av_frame_alloc);
     bind(util, "av_frame_free", l.av_frame_free);
     bind(util, "av_frame_unref", l.av_frame_unref);
@@ -121,10 +126,15 @@ std::string av_reason(const Libav& av, int code) {
 }
 
 // One camera's video, decoded in order. Reading frame F after frame F-1 costs one frame; going back
-// reopens the file, which is what a per-frame tool reading one frame pays anyway.
+// reopens the file, which is what a per-frame tool reading one frame pays anyway. The decoders refuse
+// frames much larger than the camera's (the margin is for the macroblocks a codec rounds its frames up
+// to): a few bytes of a hostile stream can announce a frame of gigabytes, which libav would allocate
+// (even while it probes the stream) before the size is checked.
 class VideoReader {
 public:
-  explicit VideoReader(fs::path path) : av_(libav(path)), path_(std::move(path)) {
+  VideoReader(fs::path path, const Camera& camera)
+      : av_(libav(path)), path_(std::move(path)), camera_(camera),
+        max_pixels_(std::to_string((camera.width + 128LL) * (camera.height + 128LL))) {
     try {
       open();
     } catch (...) {
@@ -166,17 +176,33 @@ private:
   void open() {
     if (int e = av_.avformat_open_input(&format_, path_.c_str(), nullptr, nullptr); e < 0)
       fail("cannot open video: " + av_reason(av_, e));
-    if (int e = av_.avformat_find_stream_info(format_, nullptr); e < 0) fail("corrupt video: " + av_reason(av_, e));
+    // The probing decoders, one per stream, get the same limit as the decoder that follows.
+    std::vector<AVDictionary*> limits(format_->nb_streams, nullptr);
+    for (AVDictionary*& d : limits) av_.av_dict_set(&d, "max_pixels", max_pixels_.c_str(), 0);
+    const int probed = av_.avformat_find_stream_info(format_, limits.data());
+    for (AVDictionary*& d : limits) av_.av_dict_free(&d);
+    if (probed < 0) fail("corrupt video: " + av_reason(av_, probed));
     const AVCodec* codec = nullptr;
     stream_ = av_.av_find_best_stream(format_, AVMEDIA_TYPE_VIDEO, -1, -1, &codec, 0);
     if (stream_ < 0 || !codec) fail("no video stream that libav can decode");
+    const AVCodecParameters* p = format_->streams[stream_]->codecpar;
+    if (static_cast<long long>(p->width) * p->height > static_cast<long long>(camera_.width) * camera_.height)
+      fail("video is " + std::to_string(p->width) + "×" + std::to_string(p->height) + ", camera " + camera_.name +
+           " is " + std::to_string(camera_.width) + "×" + std::to_string(camera_.height));
     codec_ = av_.avcodec_alloc_context3(codec);
     packet_ = av_.av_packet_alloc();
     decoded_ = av_.av_frame_alloc();
     if (!codec_ || !packet_ || !decoded_) fail("out of memory");
     av_.avcodec_parameters_to_context(codec_, format_->streams[stream_]->codecpar);
     codec_->thread_count = 1; // frame threading would make the decoder's output order depend on timing
-    if (int e = av_.avcodec_open2(codec_, codec, nullptr); e < 0) fail("cannot decode video: " + av_reason(av_, e));
+    AVDictionary* limit = nullptr;
+    av_.av_dict_set(&limit, "max_pixels", max_pixels_.c_str(), 0);
+    struct Free {
+      const Libav& av;
+      AVDictionary*& d;
+      ~Free() { av.av_dict_free(&d); }
+    } free_limit{av_, limit};
+    if (int e = av_.avcodec_open2(codec_, codec, &limit); e < 0) fail("cannot decode video: " + av_reason(av_, e));
     next_ = 0;
     at_end_ = false;
   }
@@ -236,6 +262,8 @@ private:
 
   const Libav& av_;
   fs::path path_;
+  const Camera camera_;
+  std::string max_pixels_; // libav's "max_pixels" option
   AVFormatContext* format_ = nullptr;
   AVCodecContext* codec_ = nullptr;
   AVPacket* packet_ = nullptr;
@@ -256,11 +284,11 @@ struct Capture::Videos {
   // Runs fn on the open reader of a video; a reader that failed is dropped, so that the next call
   // starts afresh instead of using a half-closed decoder.
   template <class Fn>
-  auto with(const fs::path& path, Fn fn) {
+  auto with(const fs::path& path, const Camera& camera, Fn fn) {
     std::lock_guard<std::mutex> hold(lock);
     auto& reader = open[path];
     try {
-      if (!reader) reader = std::make_unique<VideoReader>(path);
+      if (!reader) reader = std::make_unique<VideoReader>(path, camera);
       return fn(*reader);
     } catch (...) {
       open.erase(path);
@@ -306,7 +334,7 @@ int Capture::frame_count(const std::string& motion) const {
   std::error_code ec;
   if (!fs::is_directory(folder, ec)) {
     const fs::path video = video_path(motion, 0);
-    if (!video.empty()) return videos_->with(video, [](VideoReader& r) { return r.frame_count(); });
+    if (!video.empty()) return videos_->with(video, rig_.cameras[0], [](VideoReader& r) { return r.frame_count(); });
     // A capture of silhouettes only (the MIT set's).
     folder = dir_ / motion / "mask" / rig_.cameras[0].name;
     if (!fs::is_directory(folder, ec))
@@ -337,7 +365,7 @@ cv::Mat Capture::image(const std::string& motion, int camera, int frame) const {
   if (!fs::exists(path, ec)) throw Error(path.string(), "no such frame");
   cv::Mat image = path.extension() == ".png"
                       ? read_png(path, PngChannels::bgr)
-                      : videos_->with(path, [&](VideoReader& r) { return r.read(frame); });
+                      : videos_->with(path, rig_.cameras[camera], [&](VideoReader& r) { return r.read(frame); });
   check_size(image, rig_.cameras[camera], path);
   return image;
 }

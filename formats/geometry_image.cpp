@@ -71,6 +71,99 @@ void add_slices(Imf::FrameBuffer& frame, const std::array<std::string, 3>& chann
     frame.insert(channels[k], Imf::Slice(Imf::FLOAT, origin + k * sizeof(float), x_stride, y_stride));
 }
 
+// A limit on the memory a file may ask for, against its size: a geometry image of a surface does not
+// compress to less than 1/512 of the memory it takes here, so a file that claims more is damaged or
+// hostile, and is refused before anything is allocated. Below the floor every file is read.
+constexpr std::uintmax_t memory_floor = std::uintmax_t(256) << 20, compression_limit = 512;
+
+struct ExrLayout {
+  Imath::Box2i window;
+  bool have_window = false;
+  std::size_t pixel_bytes = 0; // per pixel, over every channel of the file
+};
+
+// OpenEXR's InputFile trusts its header: it allocates attribute values, the line offset table and the
+// line buffers from sizes found there before anything can be checked, so a header of a few bytes can
+// cost gigabytes. The header is walked here first (version flags, then per attribute a name, a type, a
+// size and the value, up to an empty name), every size against the bytes the file holds.
+ExrLayout read_exr_layout(const std::string& path, std::ifstream& in, std::uintmax_t file_size) {
+  auto truncated = [&] { return Error(path, "truncated or damaged OpenEXR header"); };
+  std::uintmax_t pos = 4;
+  auto read = [&](void* out, std::size_t bytes) {
+    if (pos + bytes > file_size || !in.read(static_cast<char*>(out), static_cast<std::streamsize>(bytes)))
+      throw truncated();
+    pos += bytes;
+  };
+  auto read_name = [&](std::size_t longest) {
+    std::string name;
+    for (char c = 0;;) {
+      read(&c, 1);
+      if (c == 0) return name;
+      if (name.size() == longest) throw truncated();
+      name += c;
+    }
+  };
+  in.seekg(4);
+  std::uint32_t version = 0;
+  read(&version, 4);
+  if ((version & 0xff) != 2) throw Error(path, "OpenEXR version " + std::to_string(version & 0xff) + ", not 2");
+  if (version & (0x200 | 0x800 | 0x1000))
+    throw Error(path, "a tiled, deep or multi-part OpenEXR file; a geometry image is a single-part scanline image");
+  const std::size_t longest = version & 0x400 ? 255 : 31;
+  ExrLayout layout;
+  for (;;) {
+    const std::string name = read_name(longest);
+    if (name.empty()) break;
+    const std::string type = read_name(longest);
+    std::int32_t size = 0;
+    read(&size, 4);
+    if (size < 0 || pos + std::uintmax_t(size) > file_size) throw truncated();
+    if (name == "dataWindow" && type == "box2i" && size == 16) {
+      std::int32_t box[4];
+      read(box, sizeof box);
+      layout.window = Imath::Box2i(Imath::V2i(box[0], box[1]), Imath::V2i(box[2], box[3]));
+      layout.have_window = true;
+    } else if (name == "channels" && type == "chlist") {
+      // Per channel: a name, the pixel type (0 uint, 1 half, 2 float), 12 more bytes; an empty name ends.
+      const std::uintmax_t end = pos + std::uintmax_t(size);
+      while (pos < end) {
+        if (read_name(longest).empty()) break;
+        std::int32_t type_and_rest[4];
+        read(type_and_rest, sizeof type_and_rest);
+        layout.pixel_bytes += type_and_rest[0] == 1 ? 2 : 4;
+      }
+      if (pos != end) throw truncated();
+    } else {
+      pos += std::uintmax_t(size);
+      in.seekg(static_cast<std::streamoff>(pos));
+    }
+  }
+  if (!layout.have_window) throw Error(path, "no data window in the OpenEXR header");
+  return layout;
+}
+
+// The image's size from its data window, refused when it is no geometry image or would need more memory
+// than the file can hold.
+int checked_size(const std::string& path, const ExrLayout& layout, std::uintmax_t file_size) {
+  const Imath::Box2i& window = layout.window;
+  const long long width = static_cast<long long>(window.max.x) - window.min.x + 1,
+                  height = static_cast<long long>(window.max.y) - window.min.y + 1;
+  if (width <= 0 || height <= 0) throw Error(path, std::to_string(width) + "×" + std::to_string(height) + " image");
+  if (width != height)
+    throw Error(path, "not square (" + std::to_string(width) + "×" + std::to_string(height) +
+                          "): a geometry image is N×N");
+  if (width > max_size) throw Error(path, "absurd size " + std::to_string(width));
+  if (width < 3 || width % 2 == 0)
+    throw Error(path, "size " + std::to_string(width) + ": the octahedral layout needs an odd N ≥ 3");
+  // The file's pixels as OpenEXR holds them, and up to three float vectors here.
+  const std::uintmax_t memory = std::uintmax_t(width * width) * (layout.pixel_bytes + 3 * sizeof(Eigen::Vector3f));
+  if (memory > memory_floor && memory / compression_limit > file_size)
+    throw Error(path, std::to_string(width) + "×" + std::to_string(width) + " pixels would take " +
+                          std::to_string(memory >> 20) + " MiB, from a file of " + std::to_string(file_size) +
+                          " bytes: damaged");
+  return static_cast<int>(width);
+}
+
 } // namespace
 
 int GeometryImage::level() const {
@@ -85,7 +178,9 @@ GeometryImage read_geometry_image(const std::string& path) {
   std::error_code ec;
   if (!std::filesystem::exists(path, ec)) throw Error(path, "no such file");
   if (std::filesystem::is_directory(path, ec)) throw Error(path, "is a folder");
-  if (std::filesystem::file_size(path, ec) == 0) throw Error(path, "empty file");
+  const std::uintmax_t file_size = std::filesystem::file_size(path, ec);
+  if (file_size == 0) throw Error(path, "empty file");
+  int size = 0;
   {
     char magic[8] = {};
     std::ifstream in(path, std::ios::binary);
@@ -93,19 +188,15 @@ GeometryImage read_geometry_image(const std::string& path) {
     std::string_view first(magic, static_cast<std::size_t>(in.gcount()));
     if (first.substr(0, 4) != std::string_view("\x76\x2f\x31\x01", 4))
       throw Error(path, "not an OpenEXR file" + file_kind(first));
+    in.clear();
+    size = checked_size(path, read_exr_layout(path, in, file_size), file_size);
   }
   try {
     Imf::InputFile file(path.c_str());
     const Imf::Header& header = file.header();
     const Imath::Box2i window = header.dataWindow();
-    long width = long(window.max.x) - window.min.x + 1, height = long(window.max.y) - window.min.y + 1;
-    if (width <= 0 || height <= 0) throw Error(path, std::to_string(width) + "×" + std::to_string(height) + " image");
-    if (width != height)
-      throw Error(path, "not square (" + std::to_string(width) + "×" + std::to_string(height) +
-                            "): a geometry image is N×N");
-    if (width > max_size) throw Error(path, "absurd size " + std::to_string(width));
-    if (width < 3 || width % 2 == 0)
-      throw Error(path, "size " + std::to_string(width) + ": the octahedral layout needs an odd N ≥ 3");
+    if (window.max.x - window.min.x + 1 != size || window.max.y - window.min.y + 1 != size)
+      throw Error(path, "OpenEXR reads another data window than its header's");
     std::string layout = string_attribute(header, "gv:layout", "octahedral");
     if (layout != "octahedral") throw Error(path, "layout \"" + layout + "\", not octahedral");
     const Imf::ChannelList& channels = header.channels();
@@ -113,7 +204,7 @@ GeometryImage read_geometry_image(const std::string& path) {
     if (!p) throw Error(path, "no position channels (P.X P.Y P.Z)");
 
     GeometryImage image;
-    image.size = static_cast<int>(width);
+    image.size = size;
     image.units = string_attribute(header, "gv:units", "m");
     Imf::FrameBuffer frame;
     add_slices(frame, *p, image.position, window, image.size);

@@ -22,7 +22,9 @@ extern "C" {
 #include <cstdint>
 #include <deque>
 #include <filesystem>
+#include <fstream>
 #include <sstream>
+#include <vector>
 
 namespace gv {
 namespace {
@@ -141,6 +143,57 @@ GeometryVideoHeader parse_header(const std::string& text, const std::string& pat
   return h;
 }
 
+// A limit on the memory a file may ask for, against its size: a frame takes about 64 bytes a pixel
+// here and in the decoder, and no clip of a surface compresses to 1/512 of that, so a header that claims
+// more is damaged or hostile, and is refused before a frame is allocated. Below the floor every size is read.
+constexpr std::uintmax_t memory_floor = std::uintmax_t(256) << 20, compression_limit = 512, frame_bytes_per_pixel = 64;
+
+// libavformat's AVI demuxer allocates and clears what a chunk's size says before it reads the chunk, so
+// a few hostile bytes can cost gigabytes and minutes (found by tests/fuzz/avi). The file holds RIFF
+// chunks ('AVI ', then 'AVIX' past 1 GB), each a fourcc, a size and the data, LIST chunks holding chunks
+// of their own: every chunk before the frames must lie inside its parent. A file cut short ends inside
+// its frames' list (or its index), which is left to the reader to report at the frame where it stops.
+// The walk is a loop over the chunks with the ends of the open lists, so nesting costs no stack; a file
+// that is not RIFF at all is left to libav to name.
+void check_riff(const std::string& path, std::uintmax_t file_size) {
+  std::ifstream in(path, std::ios::binary);
+  auto damaged = [&](std::uintmax_t at) {
+    return Error(path, "not a readable AVI file (a chunk at byte " + std::to_string(at) +
+                           " runs past the end of what holds it)");
+  };
+  std::vector<std::uintmax_t> ends = {file_size};
+  std::uintmax_t pos = 0;
+  while (pos < file_size) {
+    while (pos >= ends.back() && ends.size() > 1) ends.pop_back();
+    if (pos + 8 > ends.back()) throw damaged(pos);
+    char chunk[12] = {};
+    in.seekg(static_cast<std::streamoff>(pos));
+    if (!in.read(chunk, 8)) throw damaged(pos);
+    const std::string id(chunk, 4);
+    if (pos == 0 && id != "RIFF") return;
+    if ((id == "RIFF") != (ends.size() == 1)) throw Error(path, "not a readable AVI file (no RIFF chunk)");
+    const auto* b = reinterpret_cast<const unsigned char*>(chunk);
+    const std::uintmax_t size = b[4] | b[5] << 8 | b[6] << 16 | std::uintmax_t(b[7]) << 24;
+    std::uintmax_t end = pos + 8 + size;
+    std::string type;
+    if ((id == "RIFF" || id == "LIST") && size >= 4) {
+      if (!in.read(chunk + 8, 4)) throw damaged(pos);
+      type.assign(chunk + 8, 4);
+    }
+    if (end > ends.back()) {
+      if (id != "RIFF" && type != "movi" && id != "idx1") throw damaged(pos);
+      end = ends.back();
+    }
+    // The frames' list holds only packets, which libav reads one at a time.
+    if (!type.empty() && type != "movi") {
+      ends.push_back(end);
+      pos += 12;
+      continue;
+    }
+    pos = std::min(end + (size & 1), ends.back());
+  }
+}
+
 struct Demuxer {
   AVFormatContext* format = nullptr;
   ~Demuxer() { avformat_close_input(&format); }
@@ -153,12 +206,18 @@ GeometryVideoHeader open_video(const std::string& path, Demuxer& demuxer) {
   if (!std::filesystem::exists(path, ec)) throw Error(path, "no such file");
   if (std::filesystem::is_directory(path, ec)) throw Error(path, "is a folder");
   if (std::filesystem::file_size(path, ec) == 0) throw Error(path, "empty file");
+  check_riff(path, std::filesystem::file_size(path, ec));
   const AVInputFormat* avi = av_find_input_format("avi");
   if (int e = avformat_open_input(&demuxer.format, path.c_str(), avi, nullptr); e < 0)
     throw Error(path, "not a readable AVI file (" + av_message(e) + ")");
   AVDictionaryEntry* comment = av_dict_get(demuxer.format->metadata, "comment", nullptr, 0);
   if (!comment) throw Error(path, "not a gv geometry video (no comment tag with its header)");
   GeometryVideoHeader h = parse_header(comment->value, path);
+  const std::uintmax_t memory = std::uintmax_t(h.size) * h.size * frame_bytes_per_pixel;
+  if (memory > memory_floor && memory / compression_limit > std::filesystem::file_size(path, ec))
+    throw Error(path, "frames of " + std::to_string(h.size) + "×" + std::to_string(h.size) + " would take " +
+                          std::to_string(memory >> 20) + " MiB each, in a file of " +
+                          std::to_string(std::filesystem::file_size(path, ec)) + " bytes: damaged");
   if (demuxer.format->nb_streams != 2) throw Error(path, "not a gv geometry video: " + std::to_string(demuxer.format->nb_streams) + " streams, not 2");
   for (unsigned s = 0; s < 2; ++s) {
     const AVCodecParameters* p = demuxer.format->streams[s]->codecpar;

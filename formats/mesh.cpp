@@ -268,6 +268,14 @@ void check_vertices(const std::string& path, const RawMesh& mesh) {
   check_finite(mesh.material, "material coordinate");
 }
 
+// A vertex index read as a number, which a hostile file may make 1e300 or NaN: converting such a value
+// to an integer is undefined, so anything that is not a whole number within range is refused first.
+long long vertex_index(const std::string& path, double v, const std::string& where) {
+  if (!(v == std::floor(v) && std::abs(v) < 1e15))
+    throw Error(path, where + ": '" + std::to_string(v) + "' is not a vertex index");
+  return static_cast<long long>(v);
+}
+
 // Splits a polygon into a fan after checking its indices against the vertex count.
 void add_polygon(const std::string& path, RawMesh& mesh, std::size_t face, const std::vector<long long>& ids) {
   std::string name = "face " + std::to_string(face);
@@ -340,10 +348,10 @@ RawMesh read_ply(const std::string& path, const std::string& data) {
           continue;
         }
         double count = body.value(property.count_type);
-        if (count < 0 || count > 1e6) throw Error(path, element.name + " " + std::to_string(e) +
+        if (!(count >= 0 && count <= 1e6)) throw Error(path, element.name + " " + std::to_string(e) +
                                                             ": absurd list length " + std::to_string(count));
         ids.resize(static_cast<std::size_t>(count));
-        for (auto& id : ids) id = static_cast<long long>(body.value(property.type));
+        for (auto& id : ids) id = vertex_index(path, body.value(property.type), element.name + " " + std::to_string(e));
         if (is_face && static_cast<int>(p) == index_property) add_polygon(path, mesh, e, ids);
       }
       if (!is_vertex) continue;
@@ -446,9 +454,9 @@ RawMesh read_off(const std::string& path, const std::string& data) {
     std::istringstream face(line);
     std::string what = "face " + std::to_string(i);
     double n = text_number(path, face, what);
-    if (n < 0 || n > 1e6) throw Error(path, what + ": absurd vertex count");
+    if (!(n >= 0 && n <= 1e6)) throw Error(path, what + ": absurd vertex count");
     ids.resize(static_cast<std::size_t>(n));
-    for (auto& id : ids) id = static_cast<long long>(text_number(path, face, what));
+    for (auto& id : ids) id = vertex_index(path, text_number(path, face, what), what);
     add_polygon(path, mesh, i, ids);
   }
   check_vertices(path, mesh);

@@ -127,7 +127,14 @@ Eigen::Matrix<double, Rows, Cols> read_matrix(const cv::FileNode& node, const st
   const cv::FileNode n = node[key];
   if (n.empty()) throw Error(file, "camera " + camera + ": no " + key);
   cv::Mat m;
-  if (n.isMap()) n >> m;
+  if (n.isMap()) {
+    // OpenCV allocates and clears rows × cols elements before it looks at the data, so a hostile count
+    // would cost gigabytes and minutes: the shape is checked first (gv's matrices are at most 5 long).
+    const cv::FileNode rows = n["rows"], cols = n["cols"];
+    if (!rows.isInt() || !cols.isInt() || int(rows) < 1 || int(cols) < 1 || int(rows) > 16 || int(cols) > 16)
+      throw Error(file, "camera " + camera + ": " + key + " has no small positive rows and cols");
+    n >> m;
+  }
   if (m.empty())
     throw Error(file, "camera " + camera + ": " + key + " is not an !!opencv-matrix");
   // dist may be written as a row (OpenCV's habit) or a column.
@@ -301,8 +308,14 @@ Rig read_rig(const std::string& path) {
       if (!units.isString()) throw Error(path, "units is not a string");
       rig.units = std::string(units);
     }
+  } catch (const Error&) {
+    throw;
   } catch (const cv::Exception& e) {
     throw Error(path, "not an OpenCV YAML file: " + describe(e));
+  } catch (const std::exception& e) {
+    // OpenCV's YAML parser lets the standard library's exceptions out on some malformed files (found by
+    // tests/fuzz/rig: std::length_error from a string of negative length).
+    throw Error(path, std::string("not an OpenCV YAML file: malformed (") + e.what() + ")");
   }
   check_rig(rig, path);
   return rig;

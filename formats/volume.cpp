@@ -11,6 +11,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <mutex>
 #include <sstream>
 
@@ -32,54 +33,108 @@ void initialize() {
   std::call_once(once, [] { openvdb::initialize(); });
 }
 
-// Walks the file's table of contents as OpenVDB 10 writes it (file version 222 and later): after the
-// header, the file metadata (count, then name, type and sized value each), the grid count, and per grid a
-// descriptor (name, type, parent: length-prefixed strings; then the grid, block and end offsets), whose
-// end offset is where the next descriptor starts. OpenVDB itself trusts these numbers and, on a
-// truncated file, can loop for minutes over a garbage count; here every one is checked against the size.
-void check_layout(const std::string& path, std::ifstream& in, std::uintmax_t size) {
-  auto truncated = [&] { return Error(path, "truncated: the file ends inside its OpenVDB table of contents"); };
-  std::uint64_t pos = 8;
-  auto read = [&](void* value, std::uint64_t bytes) {
-    if (pos + bytes > size) throw truncated();
+// The numbers of an OpenVDB file between `pos` and `end`, each size checked against `end` before it is
+// used: OpenVDB sizes a string or an array by such a number before it reads a byte of it.
+struct Bytes {
+  const std::string& path;
+  std::ifstream& in;
+  std::uint64_t pos, end;
+  std::string damage; // the reason when something runs past `end`
+
+  Error fail() const { return Error(path, damage); }
+  void read(void* value, std::uint64_t bytes) {
+    if (bytes > end - pos) throw fail();
     in.seekg(static_cast<std::streamoff>(pos));
     in.read(static_cast<char*>(value), static_cast<std::streamsize>(bytes));
-    if (!in) throw truncated();
+    if (!in) throw fail();
     pos += bytes;
-  };
-  auto skip_sized = [&] {
+  }
+  void skip(std::uint64_t bytes) {
+    if (bytes > end - pos) throw fail();
+    pos += bytes;
+  }
+  // A length-prefixed block: the length, checked; `pos` is left at its first byte.
+  std::uint32_t sized() {
     std::uint32_t length = 0;
     read(&length, 4);
-    if (pos + length > size) throw truncated();
-    pos += length;
-  };
-  std::uint32_t version = 0;
-  read(&version, 4);
-  if (version < 222) return; // older layouts: left to OpenVDB
-  pos = kUuidOffset - 1;
-  char has_offsets = 0;
-  read(&has_offsets, 1);
-  pos += kUuidLength;
-  std::int32_t entries = 0;
-  read(&entries, 4);
-  if (entries < 0 || static_cast<std::uint64_t>(entries) > size) throw truncated();
-  for (std::int32_t i = 0; i < entries; ++i) {
-    skip_sized(); // name
-    skip_sized(); // type
-    skip_sized(); // value
+    if (length > end - pos) throw fail();
+    return length;
   }
+  std::string string() {
+    std::string text(sized(), '\0');
+    read(text.data(), text.size());
+    return text;
+  }
+};
+
+// A metadata map: a count, then per entry a name, a type and a sized value. OpenVDB reads a value of a
+// fixed-size type by its type whatever its size says, so a size that disagrees misaligns all that
+// follows (found by tests/fuzz/vdb: a vec3i relabelled vec4i, then a name of 1.7 GB); a delayed-load
+// record sizes two arrays by a count of its own, which must fit in the value.
+void check_metadata(Bytes& b) {
+  static const std::map<std::string, std::uint32_t> fixed = {
+      {"bool", 1},   {"int32", 4},  {"int64", 8},  {"float", 4},  {"double", 8}, {"vec2i", 8},
+      {"vec2s", 8},  {"vec2d", 16}, {"vec3i", 12}, {"vec3s", 12}, {"vec3d", 24}, {"vec4i", 16},
+      {"vec4s", 16}, {"vec4d", 32}, {"mat4s", 64}, {"mat4d", 128}};
+  std::int32_t entries = 0;
+  b.read(&entries, 4);
+  if (entries < 0 || static_cast<std::uint64_t>(entries) > b.end - b.pos) throw b.fail();
+  for (std::int32_t i = 0; i < entries; ++i) {
+    b.skip(b.sized()); // name
+    const std::string type = b.string();
+    const std::uint32_t size = b.sized();
+    if (auto it = fixed.find(type); it != fixed.end() && it->second != size)
+      throw Error(b.path, "damaged: metadata of type " + type + " holds " + std::to_string(size) + " bytes, not " +
+                              std::to_string(it->second));
+    if (type == "__delayedload" && size > 0) {
+      std::uint32_t count = 0;
+      b.read(&count, 4);
+      if (count > size) throw Error(b.path, "damaged: a delayed-load record larger than its metadata");
+      b.pos -= 4;
+    }
+    b.skip(size);
+  }
+}
+
+// Walks the file's table of contents as OpenVDB 10 writes it (file version 222 and later): after the
+// header, the file metadata, the grid count, and per grid a descriptor (name, type, parent:
+// length-prefixed strings; then the grid, block and end offsets), whose end offset is where the next
+// descriptor starts. At the grid offset: the compression flags, the grid's own metadata and its
+// transform's type name. OpenVDB itself trusts these numbers and, on a truncated file, can loop for
+// minutes over a garbage count; here every one is checked against the size.
+void check_layout(const std::string& path, std::ifstream& in, std::uintmax_t size) {
+  Bytes b{path, in, 8, size, "truncated: the file ends inside its OpenVDB table of contents"};
+  std::uint32_t version = 0;
+  b.read(&version, 4);
+  // A newer layout is read by OpenVDB with a warning on stderr, as if it were its own.
+  if (version > openvdb::OPENVDB_FILE_VERSION)
+    throw Error(path, "OpenVDB file version " + std::to_string(version) + ", this gv reads versions up to " +
+                          std::to_string(openvdb::OPENVDB_FILE_VERSION));
+  if (version < 222) return; // older layouts: left to OpenVDB
+  b.pos = kUuidOffset - 1;
+  char has_offsets = 0;
+  b.read(&has_offsets, 1);
+  b.skip(kUuidLength);
+  check_metadata(b);
   if (!has_offsets) return;
   std::int32_t grids = 0;
-  read(&grids, 4);
-  if (grids < 0 || static_cast<std::uint64_t>(grids) > size) throw truncated();
+  b.read(&grids, 4);
+  if (grids < 0 || static_cast<std::uint64_t>(grids) > size) throw b.fail();
   for (std::int32_t i = 0; i < grids; ++i) {
-    skip_sized(); // name
-    skip_sized(); // type
-    skip_sized(); // parent
+    b.skip(b.sized()); // name
+    b.skip(b.sized()); // type
+    b.skip(b.sized()); // parent
     std::int64_t offsets[3] = {};
-    read(offsets, sizeof offsets);
-    if (offsets[2] < static_cast<std::int64_t>(pos) || static_cast<std::uint64_t>(offsets[2]) > size) throw truncated();
-    pos = static_cast<std::uint64_t>(offsets[2]);
+    b.read(offsets, sizeof offsets);
+    if (offsets[0] < static_cast<std::int64_t>(b.pos) || offsets[2] < offsets[0] ||
+        static_cast<std::uint64_t>(offsets[2]) > size)
+      throw b.fail();
+    Bytes grid{path, in, static_cast<std::uint64_t>(offsets[0]), static_cast<std::uint64_t>(offsets[2]),
+               "damaged: a grid's metadata runs past the grid's end"};
+    grid.skip(4); // compression flags
+    check_metadata(grid);
+    grid.skip(grid.sized()); // the transform's map type
+    b.pos = static_cast<std::uint64_t>(offsets[2]);
   }
 }
 

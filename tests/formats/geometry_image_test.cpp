@@ -147,6 +147,26 @@ TEST_F(GeometryImageFile, OtherSpellings) {
   EXPECT_EQ(bare.normal.size(), 25u);
 }
 
+// Sizes in the header that OpenEXR would trust and allocate are checked before it opens the file.
+TEST_F(GeometryImageFile, HostileHeadersAreRefusedBeforeOpenExrSeesThem) {
+  gv::write_geometry_image(ellipsoid(5), at("small.exr"));
+  const std::string bytes = read_bytes(at("small.exr"));
+  auto patched = [&](const char* name, std::size_t at_byte, const std::string& with) {
+    std::string b = bytes;
+    b.replace(at_byte, with.size(), with);
+    std::ofstream(at(name), std::ios::binary) << b;
+    return at(name);
+  };
+  const std::size_t window = bytes.find(std::string("dataWindow\0box2i\0", 17)) + 17 + 4;
+  const std::int32_t huge[4] = {0, 0, 16382, 16382};
+  const std::string reason = error_of(patched("huge.exr", window, std::string(reinterpret_cast<const char*>(huge), 16)));
+  EXPECT_NE(reason.find("16383×16383 pixels would take"), std::string::npos) << reason;
+  EXPECT_NE(reason.find("damaged"), std::string::npos) << reason;
+  EXPECT_NE(error_of(patched("tiled.exr", 5, "\x02")).find("tiled"), std::string::npos);
+  const std::size_t units = bytes.find(std::string("gv:units\0string\0", 16)) + 16;
+  EXPECT_EQ(error_of(patched("long-string.exr", units, "\xff\xff\xff\x7f")), "truncated or damaged OpenEXR header");
+}
+
 TEST_F(GeometryImageFile, BadFiles) {
   EXPECT_EQ(error_of(at("missing.exr")), "no such file");
   std::ofstream(at("empty.exr")).close();

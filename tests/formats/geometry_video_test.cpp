@@ -192,6 +192,12 @@ TEST_F(GeometryVideoFile, BadFiles) {
 
   encode(at("clip.avi"), 33, 3, false);
   std::string bytes = read_bytes(at("clip.avi"));
+  // libavformat allocates what a chunk's size says: a size past the end of the file is refused first.
+  std::string long_list = bytes;
+  ASSERT_EQ(long_list.find("LIST"), 12u);
+  long_list.replace(16, 4, "\xff\xff\xff\x7f");
+  write_bytes(at("long-list.avi"), long_list);
+  EXPECT_EQ(error_of(at("long-list.avi")), "not a readable AVI file (a chunk at byte 12 runs past the end of what holds it)");
   write_bytes(at("header-only.avi"), bytes.substr(0, 200));
   EXPECT_NE(error_of(at("header-only.avi")), "");
   write_bytes(at("half.avi"), bytes.substr(0, bytes.size() / 2));

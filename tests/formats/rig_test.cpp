@@ -164,6 +164,10 @@ TEST(Rig, BadValues) {
   expect_bad(edited("rows: 3\n         cols: 3\n         dt: d\n         data: [ 8.12",
                     "rows: 1\n         cols: 9\n         dt: d\n         data: [ 8.12"),
              "camera cam0: K is 1×9, not 3×3");
+  // OpenCV would allocate and clear rows × cols elements before reading the data: refused first.
+  expect_bad(edited("rows: 3\n         cols: 3\n         dt: d\n         data: [ 8.12",
+                    "rows: 3\n         cols: 100000000\n         dt: d\n         data: [ 8.12"),
+             "camera cam0: K has no small positive rows and cols");
   expect_bad(edited("      t: !!opencv-matrix", "      u: !!opencv-matrix"), "camera cam0: no t");
   expect_bad(edited("      K: !!opencv-matrix", "      K: 3\n      k: !!opencv-matrix"),
              "camera cam0: K is not an !!opencv-matrix");

@@ -118,6 +118,18 @@ TEST(Volume, BadFiles) {
     EXPECT_NE(error_of(dir / "cut.vdb", gv::VolumeGrids::occupancy).find("truncated"), std::string::npos) << keep;
   }
 
+  // Numbers that OpenVDB would trust are checked first: a newer layout, a grid metadata name of 2 GB.
+  std::string newer = bytes;
+  newer[8] = static_cast<char>(225);
+  write_bytes(dir / "newer.vdb", newer);
+  EXPECT_EQ(error_of(dir / "newer.vdb"), "OpenVDB file version 225, this gv reads versions up to 224");
+  std::string long_name = bytes;
+  const std::size_t name = long_name.find(std::string("\x0d\0\0\0file_bbox_max", 17));
+  ASSERT_NE(name, std::string::npos);
+  long_name.replace(name, 4, "\xff\xff\xff\x7f");
+  write_bytes(dir / "long-name.vdb", long_name);
+  EXPECT_EQ(error_of(dir / "long-name.vdb"), "damaged: a grid's metadata runs past the grid's end");
+
   auto density = openvdb::FloatGrid::create();
   density->setName("density");
   openvdb::io::File(dir / "density.vdb").write({density});

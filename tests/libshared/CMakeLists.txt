@@ -1,6 +1,7 @@
 gv_add_unit_test(test_libshared SOURCES
   atomic_output_test.cpp
   cli_test.cpp
+  error_test.cpp
   parallel_for_test.cpp
   point_mesh_distance_test.cpp
 )
