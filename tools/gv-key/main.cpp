@@ -1,18 +1,10 @@
 // gv-key: masks of the person in blue- or green-screen images, one image or every camera of a capture
 // frame.
-#include "formats/capture.h"
-#include "libshared/atomic_output.h"
 #include "libshared/cli.h"
 #include "libshared/error.h"
-#include "libshared/parallel_for.h"
-#include "tools/gv-key/key.h"
-
-#include <opencv2/imgcodecs.hpp>
+#include "tools/gv-key/key_files.h"
 
 #include <filesystem>
-#include <fstream>
-#include <iterator>
-#include <iostream>
 #include <optional>
 
 namespace fs = std::filesystem;
@@ -26,61 +18,17 @@ struct Options {
   bool no_refine = false;
 };
 
-cv::Mat read_image(const std::string& path) {
-  std::error_code ec;
-  if (!fs::exists(path, ec)) throw gv::Error(path, "no such file");
-  if (fs::is_directory(path, ec)) throw gv::Error(path, "is a folder, not an image");
-  // libpng reports a cut-off file on stderr by itself; catch it first so that the error stays one line.
-  std::ifstream in(path, std::ios::binary);
-  std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  if (bytes.compare(0, 8, "\x89PNG\r\n\x1a\n") == 0 && bytes.find("IEND") == std::string::npos)
-    throw gv::Error(path, "truncated PNG (no IEND chunk)");
-  cv::Mat image = cv::imread(path, cv::IMREAD_COLOR);
-  if (image.empty()) throw gv::Error(path, "not an image OpenCV can read (empty, truncated or another format)");
-  return image;
-}
-
-void write_mask(const cv::Mat& mask, const fs::path& path) {
-  std::error_code ec;
-  if (path.has_parent_path()) fs::create_directories(path.parent_path(), ec);
-  gv::AtomicOutput out(path);
-  if (!cv::imwrite(out.temp_path().string(), mask)) throw gv::Error(path.string(), "cannot write");
-  out.commit();
-}
-
 int key_image(const Options& o) {
   if (o.output.empty()) throw gv::UsageError("-o MASK is required when INPUT is an image");
   if (!o.motion.empty() || o.frame) throw gv::UsageError("--motion and --frame are for a capture folder");
-  cv::Mat plate = o.plate.empty() ? cv::Mat() : read_image(o.plate);
-  write_mask(gv::key::key(read_image(o.input), o.key, plate, o.input), o.output);
+  gv::key::key_image_file(o.input, o.output, o.plate, o.key);
   return 0;
 }
 
-// Every camera is keyed; each bad one is reported, then the run fails.
 int key_capture(const Options& o) {
   if (o.motion.empty() || !o.frame) throw gv::UsageError("a capture folder needs --motion and --frame");
   if (!o.output.empty()) throw gv::UsageError("-o is for one image; a capture's masks go to MOTION/mask/");
-  gv::Capture capture(o.input);
-  const auto& cameras = capture.rig().cameras;
-  std::vector<std::string> errors(cameras.size());
-  gv::parallel_for(cameras.size(), [&](std::size_t c) {
-    try {
-      int camera = int(c);
-      cv::Mat plate = o.plate.empty() ? cv::Mat() : capture.image(o.plate, camera, 0);
-      cv::Mat image = capture.image(o.motion, camera, *o.frame);
-      std::string file = capture.image_path(o.motion, camera, *o.frame).string();
-      write_mask(gv::key::key(image, o.key, plate, file), capture.mask_path(o.motion, camera, *o.frame));
-    } catch (const std::exception& e) {
-      errors[c] = e.what();
-    }
-  });
-  std::string last;
-  for (const auto& e : errors)
-    if (!e.empty()) {
-      if (!last.empty()) std::cerr << gv::tool_name() << ": " << last << "\n";
-      last = e;
-    }
-  if (!last.empty()) throw gv::Error("", last);
+  gv::key::key_capture_frame(o.input, o.motion, *o.frame, o.plate, o.key);
   return 0;
 }
 
