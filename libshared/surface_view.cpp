@@ -1,5 +1,7 @@
 #include "libshared/surface_view.h"
 
+#include "libshared/raster.h"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -9,50 +11,34 @@ namespace gv {
 SurfaceView render_surface(const Camera& camera, const std::vector<Eigen::Vector3f>& positions,
                            const std::vector<Eigen::Vector3f>& colours,
                            const std::vector<std::array<int, 3>>& triangles) {
-  const int W = camera.width, H = camera.height;
-  SurfaceView view;
-  view.colour = cv::Mat(H, W, CV_32FC3, cv::Scalar::all(0));
-  view.covered = cv::Mat(H, W, CV_8U, cv::Scalar(0));
-  std::vector<float> depth(static_cast<std::size_t>(W) * H, std::numeric_limits<float>::infinity());
   const std::size_t n = positions.size();
-  std::vector<Eigen::Vector2d> xy(n);
+  std::vector<Eigen::Vector2d> xy(n, Eigen::Vector2d::Zero());
   std::vector<double> z(n);
   for (std::size_t i = 0; i < n; ++i) {
-    Eigen::Vector3d X = positions[i].cast<double>();
+    const Eigen::Vector3d X = positions[i].cast<double>();
     z[i] = camera.to_camera(X).z();
     if (z[i] > 0) xy[i] = camera.project(X);
   }
-  for (const auto& t : triangles) {
-    if (z[t[0]] <= 0 || z[t[1]] <= 0 || z[t[2]] <= 0) continue;
-    const Eigen::Vector2d &a = xy[t[0]], &b = xy[t[1]], &c = xy[t[2]];
-    const double area = (b - a).x() * (c - a).y() - (b - a).y() * (c - a).x();
-    if (area == 0) continue;
-    const int x0 = std::max(0, static_cast<int>(std::ceil(std::min({a.x(), b.x(), c.x()})))),
-              x1 = std::min(W - 1, static_cast<int>(std::floor(std::max({a.x(), b.x(), c.x()})))),
-              y0 = std::max(0, static_cast<int>(std::ceil(std::min({a.y(), b.y(), c.y()})))),
-              y1 = std::min(H - 1, static_cast<int>(std::floor(std::max({a.y(), b.y(), c.y()}))));
-    for (int y = y0; y <= y1; ++y)
-      for (int x = x0; x <= x1; ++x) {
-        const Eigen::Vector2d p(x, y);
-        auto edge = [&](const Eigen::Vector2d& u, const Eigen::Vector2d& v) {
-          return ((v - u).x() * (p - u).y() - (v - u).y() * (p - u).x()) / area;
-        };
-        const double wa = edge(b, c), wb = edge(c, a), wc = edge(a, b);
-        if (wa < 0 || wb < 0 || wc < 0) continue;
-        // Screen-space weights become perspective-correct through 1/z.
-        Eigen::Vector3d w(wa / z[t[0]], wb / z[t[1]], wc / z[t[2]]);
-        const double inverse_depth = w.sum();
-        const float d = static_cast<float>(1 / inverse_depth);
-        float& buffer = depth[static_cast<std::size_t>(y) * W + x];
-        if (!(d < buffer)) continue;
-        buffer = d;
-        w /= inverse_depth;
-        const Eigen::Vector3f wf = w.cast<float>();
-        const Eigen::Vector3f rgb = wf[0] * colours[t[0]] + wf[1] * colours[t[1]] + wf[2] * colours[t[2]];
-        view.colour.at<cv::Vec3f>(y, x) = cv::Vec3f(rgb.x(), rgb.y(), rgb.z());
-        view.covered.at<unsigned char>(y, x) = 255;
-      }
+  std::vector<bool> drawn(triangles.size());
+  for (std::size_t f = 0; f < triangles.size(); ++f) {
+    const auto& t = triangles[f];
+    drawn[f] = z[static_cast<std::size_t>(t[0])] > 0 && z[static_cast<std::size_t>(t[1])] > 0 && z[static_cast<std::size_t>(t[2])] > 0;
   }
+  const Raster raster(camera.width, camera.height, std::move(xy), std::move(z), triangles, drawn);
+  SurfaceView view;
+  view.colour = cv::Mat(camera.height, camera.width, CV_32FC3, cv::Scalar::all(0));
+  view.covered = cv::Mat(camera.height, camera.width, CV_8U, cv::Scalar(0));
+  for (int y = 0; y < raster.height(); ++y)
+    for (int x = 0; x < raster.width(); ++x) {
+      const int f = raster.triangle(x, y);
+      if (f < 0) continue;
+      const auto& t = raster.corners(f);
+      const Eigen::Vector3f w = raster.weights(x, y).cast<float>();
+      const Eigen::Vector3f rgb = w[0] * colours[static_cast<std::size_t>(t[0])] + w[1] * colours[static_cast<std::size_t>(t[1])] +
+                                  w[2] * colours[static_cast<std::size_t>(t[2])];
+      view.colour.at<cv::Vec3f>(y, x) = cv::Vec3f(rgb.x(), rgb.y(), rgb.z());
+      view.covered.at<unsigned char>(y, x) = 255;
+    }
   return view;
 }
 

@@ -1,7 +1,7 @@
 #pragma once
 // A coloured triangle surface seen through a camera, for judging its colour against that camera's own
-// photograph: the triangles rasterised at the camera's resolution, one sample per pixel centre,
-// depth-buffered, colours interpolated with perspective-correct barycentric weights. gv-remesh's benches
+// photograph: the triangles rasterised at the camera's resolution (libshared/raster.h), colours
+// interpolated with the raster's perspective-correct barycentric weights. gv-remesh's benches
 // see a geometry image through it (its octahedral_triangles), the reconstruction bench and tests gv-mc's
 // coloured meshes.
 //

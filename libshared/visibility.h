@@ -1,6 +1,6 @@
 #pragma once
 // Exact visibility of the points of a triangle mesh from one camera: the mesh is rasterised into a depth
-// buffer at the camera's resolution (z-buffer, perspective-correct depth, one sample per pixel centre),
+// buffer at the camera's resolution (libshared/raster.h, with a slack that closes pinholes on shared edges),
 // and a point is seen when it lies in front of the camera, inside the image, and no deeper than the
 // buffer at its pixel plus a tolerance.
 //
@@ -12,11 +12,10 @@
 // Triangles with a corner behind the camera are left out: the cameras of a capture look at the subject
 // from outside it.
 #include "libshared/camera.h"
+#include "libshared/raster.h"
 
 #include <Eigen/Core>
 
-#include <cstddef>
-#include <vector>
 
 namespace gv {
 
@@ -26,7 +25,7 @@ public:
   Visibility(const Camera& camera, const Eigen::MatrixX3d& V, const Eigen::MatrixX3i& F);
 
   // Camera-space depth (z) of the nearest surface at pixel (x, y); +inf where the mesh is not drawn.
-  float depth(int x, int y) const { return depth_[static_cast<std::size_t>(y) * width_ + x]; }
+  float depth(int x, int y) const { return raster_.depth(x, y); }
   // The point X is seen: in front, projecting inside the image, and at most `tolerance` behind the
   // nearest surface at its nearest pixel (a pixel that the mesh does not cover, at a silhouette edge,
   // hides nothing).
@@ -37,7 +36,7 @@ public:
 private:
   Camera camera_;
   int width_ = 0, height_ = 0;
-  std::vector<float> depth_;
+  Raster raster_;
 };
 
 } // namespace gv

@@ -1,5 +1,6 @@
 #include "tools/gv-synth/render.h"
 
+#include "libshared/raster.h"
 #include "tools/gv-synth/noise.h"
 #include "tools/gv-synth/texture.h"
 
@@ -21,18 +22,12 @@ double gaussian(std::uint64_t h) {
   return (s - 2) * std::sqrt(3.0);
 }
 
-struct Raster {
-  int width, height;
-  std::vector<float> depth;
-  std::vector<int> triangle;
-};
-
 } // namespace
 
 View render_view(const Camera& camera, const Backdrop& backdrop, const Actor& actor, const Mesh& posed,
                  const std::vector<Shadow>& shadows, std::uint64_t noise_seed, int ss) {
   const std::size_t nv = posed.n_vertices();
-  std::vector<Vector2d> screen(nv);
+  std::vector<Vector2d> screen(nv, Vector2d::Zero());
   std::vector<double> depth(nv);
   for (auto v : posed.vertices()) {
     auto q = posed.point(v);
@@ -43,71 +38,40 @@ View render_view(const Camera& camera, const Backdrop& backdrop, const Actor& ac
     if (depth[i] > 0) screen[i] = (camera.project(X).array() + 0.5) * ss - 0.5;
   }
 
-  Raster r{camera.width * ss, camera.height * ss, {}, {}};
-  r.depth.assign(std::size_t(r.width) * std::size_t(r.height), std::numeric_limits<float>::infinity());
-  r.triangle.assign(r.depth.size(), -1);
-  std::vector<std::array<std::size_t, 3>> corners(posed.n_faces());
+  std::vector<std::array<int, 3>> corners(posed.n_faces());
+  std::vector<bool> drawn(corners.size());
   const Vector3d C = camera.centre();
   const double near = 0.05;
   for (auto f : posed.faces()) {
     auto& c = corners[std::size_t(f.idx())];
     int k = 0;
-    for (auto v : posed.fv_range(f)) c[std::size_t(k++)] = std::size_t(v.idx());
-    if (depth[c[0]] < near || depth[c[1]] < near || depth[c[2]] < near) continue;
+    for (auto v : posed.fv_range(f)) c[std::size_t(k++)] = v.idx();
+    if (depth[std::size_t(c[0])] < near || depth[std::size_t(c[1])] < near || depth[std::size_t(c[2])] < near) continue;
     auto n = posed.normal(f);
-    auto p0 = posed.point(Mesh::VertexHandle(int(c[0])));
+    auto p0 = posed.point(Mesh::VertexHandle(c[0]));
     // The skin is closed, so a face turned away is hidden anyway.
-    if (Vector3d(n[0], n[1], n[2]).dot(Vector3d(p0[0], p0[1], p0[2]) - C) >= 0) continue;
-    const Vector2d &a = screen[c[0]], &b = screen[c[1]], &d = screen[c[2]];
-    double area = (b - a).x() * (d - a).y() - (b - a).y() * (d - a).x();
-    if (std::abs(area) < 1e-12) continue;
-    int x0 = std::max(0, int(std::ceil(std::min({a.x(), b.x(), d.x()})))),
-        x1 = std::min(r.width - 1, int(std::floor(std::max({a.x(), b.x(), d.x()})))),
-        y0 = std::max(0, int(std::ceil(std::min({a.y(), b.y(), d.y()})))),
-        y1 = std::min(r.height - 1, int(std::floor(std::max({a.y(), b.y(), d.y()}))));
-    for (int y = y0; y <= y1; ++y)
-      for (int x = x0; x <= x1; ++x) {
-        Vector2d p(x, y);
-        double w0 = ((b - p).x() * (d - p).y() - (b - p).y() * (d - p).x()) / area;
-        double w1 = ((d - p).x() * (a - p).y() - (d - p).y() * (a - p).x()) / area;
-        double w2 = 1 - w0 - w1;
-        if (w0 < 0 || w1 < 0 || w2 < 0) continue;
-        float z = float(1 / (w0 / depth[c[0]] + w1 / depth[c[1]] + w2 / depth[c[2]]));
-        std::size_t at = std::size_t(y) * std::size_t(r.width) + std::size_t(x);
-        if (z < r.depth[at]) {
-          r.depth[at] = z;
-          r.triangle[at] = f.idx();
-        }
-      }
+    drawn[std::size_t(f.idx())] = Vector3d(n[0], n[1], n[2]).dot(Vector3d(p0[0], p0[1], p0[2]) - C) < 0;
   }
+  const Raster r(camera.width * ss, camera.height * ss, std::move(screen), std::move(depth), std::move(corners), drawn);
 
   OpenMesh::VPropHandleT<OpenMesh::Vec3d> material;
   posed.get_property_handle(material, kMaterialProperty);
   const Vector3d light = Vector3d(0.4, 0.3, 0.85).normalized();
   auto shade = [&](int face, int x, int y) {
-    const auto& c = corners[std::size_t(face)];
-    const Vector2d &a = screen[c[0]], &b = screen[c[1]], &d = screen[c[2]];
-    Vector2d p(x, y);
-    double area = (b - a).x() * (d - a).y() - (b - a).y() * (d - a).x();
-    double w[3] = {((b - p).x() * (d - p).y() - (b - p).y() * (d - p).x()) / area,
-                   ((d - p).x() * (a - p).y() - (d - p).y() * (a - p).x()) / area, 0};
-    w[2] = 1 - w[0] - w[1];
-    // Perspective-correct weights.
-    double sum = 0;
-    for (int k = 0; k < 3; ++k) sum += (w[k] /= depth[c[std::size_t(k)]]);
+    const auto& c = r.corners(face);
+    const Vector3d w = r.weights(x, y);
     Vector3d m = Vector3d::Zero(), n = Vector3d::Zero();
     int strongest = 0;
     for (int k = 0; k < 3; ++k) {
-      w[k] /= sum;
       if (w[k] > w[strongest]) strongest = k;
-      Mesh::VertexHandle vh(static_cast<int>(c[std::size_t(k)]));
+      Mesh::VertexHandle vh(c[std::size_t(k)]);
       auto mk = posed.property(material, vh);
       auto nk = posed.normal(vh);
       m += w[k] * Vector3d(mk[0], mk[1], mk[2]);
       n += w[k] * Vector3d(nk[0], nk[1], nk[2]);
     }
     n.normalize();
-    Vector3d albedo_ = albedo(actor, actor.dominant_bone[c[std::size_t(strongest)]], m);
+    Vector3d albedo_ = albedo(actor, actor.dominant_bone[std::size_t(c[std::size_t(strongest)])], m);
     double lit = 0.32 + 0.12 * (0.5 + 0.5 * n.z()) + 0.6 * std::max(0.0, n.dot(light));
     return Vector3d(albedo_ * lit);
   };
@@ -124,7 +88,7 @@ View render_view(const Camera& camera, const Backdrop& backdrop, const Actor& ac
       for (int sy = 0; sy < ss; ++sy)
         for (int sx = 0; sx < ss; ++sx) {
           int X = x * ss + sx, Y = y * ss + sy;
-          int face = r.triangle[std::size_t(Y) * std::size_t(r.width) + std::size_t(X)];
+          int face = r.triangle(X, Y);
           if (face >= 0) {
             sum += shade(face, X, Y);
             ++hits;

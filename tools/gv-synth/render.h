@@ -1,5 +1,5 @@
 #pragma once
-// gv-synth's camera: a CPU rasteriser with a depth buffer over ss × ss samples a pixel, the actor's
+// gv-synth's camera: the mesh rasterised (libshared/raster.h) over ss × ss samples a pixel, the actor's
 // texture and Lambert shading with soft ambient light evaluated at every sample, the studio behind it
 // with the actor's soft shadow on the floor, and seeded sensor noise. The true mask comes from the same
 // samples: 255 where at least half of a pixel's samples hit the actor.
