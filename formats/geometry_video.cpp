@@ -1,5 +1,7 @@
 #include "formats/geometry_video.h"
 
+#include "formats/ffv1_encoder.h"
+
 #include "libshared/atomic_output.h"
 #include "libshared/context.h"
 #include "libshared/error.h"
@@ -10,7 +12,6 @@ extern "C" {
 #include <libavcodec/avcodec.h>
 #include <libavformat/avformat.h>
 #include <libavutil/imgutils.h>
-#include <libavutil/opt.h>
 }
 
 #include <nlohmann/json.hpp>
@@ -170,27 +171,18 @@ GeometryVideoHeader open_video(const std::string& path, Demuxer& demuxer) {
 }
 
 AVCodecContext* open_encoder(AVPixelFormat pixel_format, const GeometryVideoHeader& h, const std::string& path) {
-  const AVCodec* codec = avcodec_find_encoder(AV_CODEC_ID_FFV1);
-  if (!codec) throw Error(path, "this libavcodec has no FFV1 encoder");
-  AVCodecContext* c = avcodec_alloc_context3(codec);
-  c->width = c->height = h.size;
-  c->pix_fmt = pixel_format;
-  AVRational rate = av_d2q(h.fps, 1001000);
-  c->time_base = av_inv_q(rate);
-  c->framerate = rate;
-  c->flags |= AV_CODEC_FLAG_BITEXACT | AV_CODEC_FLAG_GLOBAL_HEADER;
+  Ffv1Settings settings;
+  settings.width = settings.height = h.size;
+  settings.pixel_format = pixel_format;
+  settings.rate = av_d2q(h.fps, 1001000);
+  settings.bitexact = settings.global_header = true;
   // Version 3 with a fixed slice count: slices carry CRCs (damage is detected on decode) and the bytes
   // do not depend on the thread count.
-  c->level = 3;
-  c->slices = 4;
-  c->thread_type = FF_THREAD_SLICE;
-  c->thread_count = static_cast<int>(context().threads);
-  av_opt_set_int(c->priv_data, "slicecrc", 1, 0);
-  if (int e = avcodec_open2(c, codec, nullptr); e < 0) {
-    avcodec_free_context(&c);
-    throw Error(path, "cannot start the FFV1 encoder: " + av_message(e));
-  }
-  return c;
+  settings.level = 3;
+  settings.slices = 4;
+  settings.slice_crc = true;
+  settings.threads = static_cast<int>(context().threads);
+  return open_ffv1_encoder(settings, path);
 }
 
 } // namespace

@@ -1,12 +1,13 @@
 #include "tools/gv-play/recorder.h"
 
+#include "formats/ffv1_encoder.h"
+
 #include "libshared/atomic_output.h"
 #include "libshared/error.h"
 
 extern "C" {
 #include <libavcodec/avcodec.h>
 #include <libavformat/avformat.h>
-#include <libavutil/opt.h>
 }
 
 #include <cmath>
@@ -59,19 +60,15 @@ Recorder::Recorder(const std::string& path, int width, int height, double fps)
   State& s = *state_;
   std::string temp = s.output.temp_path().string();
   s.check(avformat_alloc_output_context2(&s.format, nullptr, "avi", temp.c_str()), "cannot make an AVI");
-  const AVCodec* ffv1 = avcodec_find_encoder(AV_CODEC_ID_FFV1);
-  if (!ffv1) throw Error(path, "this libavcodec has no FFV1 encoder");
   s.stream = avformat_new_stream(s.format, nullptr);
-  s.codec = avcodec_alloc_context3(ffv1);
-  s.codec->width = width;
-  s.codec->height = height;
-  s.codec->pix_fmt = AV_PIX_FMT_BGR0;
-  AVRational rate = av_d2q(fps, 100000);
-  s.codec->time_base = av_inv_q(rate);
-  s.codec->framerate = rate;
-  s.codec->thread_count = 1; // the same bytes whatever the machine
-  if (s.format->oformat->flags & AVFMT_GLOBALHEADER) s.codec->flags |= AV_CODEC_FLAG_GLOBAL_HEADER;
-  s.check(avcodec_open2(s.codec, ffv1, nullptr), "cannot open the FFV1 encoder");
+  Ffv1Settings settings;
+  settings.width = width;
+  settings.height = height;
+  settings.pixel_format = AV_PIX_FMT_BGR0;
+  settings.rate = av_d2q(fps, 100000);
+  settings.global_header = (s.format->oformat->flags & AVFMT_GLOBALHEADER) != 0;
+  settings.threads = 1; // the same bytes whatever the machine
+  s.codec = open_ffv1_encoder(settings, path);
   s.check(avcodec_parameters_from_context(s.stream->codecpar, s.codec), "cannot set the stream");
   s.stream->time_base = s.codec->time_base;
   s.format->flags |= AVFMT_FLAG_BITEXACT;
