@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cerrno>
 #include <csetjmp>
+#include <cstdio>
 #include <cstring>
 #include <fstream>
 #include <vector>
@@ -103,6 +104,62 @@ cv::Mat read_png(const fs::path& path, PngChannels channels) {
   std::vector<png_bytep> rows;
   if (!decode(bytes, channels, image, rows) || image.empty()) throw Error(path.string(), "corrupt or truncated PNG");
   return image;
+}
+
+} // namespace gv
+
+namespace gv {
+namespace {
+
+struct File {
+  std::FILE* f;
+  ~File() {
+    if (f) std::fclose(f);
+  }
+};
+
+// Encodes into an open file; the rows are gathered before the setjmp, so that a longjmp skips no destructor.
+bool encode(std::FILE* out, const cv::Mat& image, std::vector<png_bytep>& rows) {
+  png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, fail, quiet);
+  if (!png) return false;
+  png_infop info = png_create_info_struct(png);
+  if (!info) {
+    png_destroy_write_struct(&png, nullptr);
+    return false;
+  }
+  if (setjmp(png_jmpbuf(png))) {
+    png_destroy_write_struct(&png, &info);
+    return false;
+  }
+  png_init_io(png, out);
+  // cv::imwrite's defaults, tuned by OpenCV for speed.
+  png_set_filter(png, PNG_FILTER_TYPE_BASE, PNG_FILTER_SUB);
+  png_set_compression_level(png, 1);
+  png_set_compression_strategy(png, 3); // Z_RLE
+  png_set_IHDR(png, info, static_cast<png_uint_32>(image.cols), static_cast<png_uint_32>(image.rows), 8,
+               image.channels() == 1 ? PNG_COLOR_TYPE_GRAY : PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE,
+               PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
+  png_write_info(png, info);
+  png_set_bgr(png);
+  png_write_image(png, rows.data());
+  png_write_end(png, info);
+  png_destroy_write_struct(&png, &info);
+  return true;
+}
+
+} // namespace
+
+bool write_png(const fs::path& path, const cv::Mat& image) {
+  if (image.empty() || (image.type() != CV_8UC1 && image.type() != CV_8UC3)) return false;
+  std::vector<png_bytep> rows(static_cast<std::size_t>(image.rows));
+  for (int y = 0; y < image.rows; ++y) rows[static_cast<std::size_t>(y)] = const_cast<png_bytep>(image.ptr<unsigned char>(y));
+  File out{std::fopen(path.c_str(), "wb")};
+  if (!out.f) return false;
+  if (!encode(out.f, image, rows)) return false;
+  const bool flushed = std::fflush(out.f) == 0 && !std::ferror(out.f);
+  const bool closed = std::fclose(out.f) == 0;
+  out.f = nullptr;
+  return flushed && closed;
 }
 
 } // namespace gv

@@ -17,3 +17,12 @@ enum class PngChannels { grey, bgr };
 cv::Mat read_png(const std::filesystem::path& path, PngChannels channels);
 
 } // namespace gv
+
+namespace gv {
+
+// Writes an 8-bit image (CV_8UC1 grey or CV_8UC3 BGR) as a PNG with the settings of OpenCV 4.6's
+// cv::imwrite defaults (zlib level 1, the Sub filter, the RLE strategy), so that its files keep their
+// bytes. False when the file cannot be written or the image is of another type; the caller names it.
+[[nodiscard]] bool write_png(const std::filesystem::path& path, const cv::Mat& image);
+
+} // namespace gv

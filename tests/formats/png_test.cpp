@@ -7,6 +7,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <unistd.h>
 
 namespace fs = std::filesystem;
@@ -53,6 +54,34 @@ TEST(Png, ReadsLikeImread) {
         << "type " << type;
     fs::remove(path);
   }
+}
+
+std::string bytes_of(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+// The writer keeps cv::imwrite's bytes (the files gv-synth, gv-key, gv-import and gv-play write), on an
+// image with flat runs, gradients and noise, so that filtering and compression both matter.
+TEST(Png, WritesTheBytesOfImwriteAndReadsThemBack) {
+  for (int type : {CV_8UC1, CV_8UC3}) {
+    cv::Mat image(48, 64, type, cv::Scalar::all(0));
+    for (int y = 0; y < image.rows; ++y)
+      for (int x = 0; x < image.cols; ++x)
+        for (int k = 0; k < image.channels(); ++k)
+          image.ptr<unsigned char>(y)[x * image.channels() + k] =
+              static_cast<unsigned char>(y < 16 ? 40 * k : y < 32 ? 4 * x + 3 * k : (x * 37 + y * 91 + k * 13) % 251);
+    const fs::path ours = temp("ours.png"), theirs = temp("theirs.png");
+    ASSERT_TRUE(gv::write_png(ours, image));
+    ASSERT_TRUE(cv::imwrite(theirs.string(), image));
+    EXPECT_EQ(bytes_of(ours), bytes_of(theirs)) << "type " << type;
+    EXPECT_TRUE(same(gv::read_png(ours, type == CV_8UC1 ? gv::PngChannels::grey : gv::PngChannels::bgr), image));
+    fs::remove(ours);
+    fs::remove(theirs);
+  }
+  EXPECT_FALSE(gv::write_png(temp("deep.png"), pattern(CV_16UC1)));
+  EXPECT_FALSE(gv::write_png(temp("no-such-folder") / "x.png", pattern(CV_8UC1)));
+  EXPECT_FALSE(fs::exists(temp("deep.png")));
 }
 
 void expect_error(const fs::path& path, const std::string& reason) {

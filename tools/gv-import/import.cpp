@@ -6,7 +6,6 @@
 #include "libshared/context.h"
 #include "libshared/error.h"
 
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include <unistd.h>
@@ -127,7 +126,7 @@ void write_grey_mask(const fs::path& from, const fs::path& to, const Camera& cam
     throw Error(from.string(), "silhouette is " + std::to_string(image.cols) + "×" + std::to_string(image.rows) +
                                    ", camera " + camera.name + " is " + std::to_string(camera.width) + "×" +
                                    std::to_string(camera.height));
-  if (!cv::imwrite(to.string(), image)) throw Error(to.string(), "cannot write");
+  if (!write_png(to, image)) throw Error(to.string(), "cannot write");
 }
 
 void check_motion_name(const std::string& motion) {

@@ -1,5 +1,7 @@
 #include "tools/gv-key/key_files.h"
 
+#include "formats/png.h"
+
 #include "formats/capture.h"
 #include "libshared/atomic_output.h"
 #include "libshared/context.h"
@@ -37,7 +39,7 @@ void write_mask(const cv::Mat& mask, const fs::path& path) {
   std::error_code ec;
   if (path.has_parent_path()) fs::create_directories(path.parent_path(), ec);
   AtomicOutput out(path);
-  if (!cv::imwrite(out.temp_path().string(), mask)) throw Error(path.string(), "cannot write");
+  if (!write_png(out.temp_path(), mask)) throw Error(path.string(), "cannot write");
   out.commit();
 }
 

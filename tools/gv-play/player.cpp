@@ -1,5 +1,7 @@
 #include "tools/gv-play/player.h"
 
+#include "formats/png.h"
+
 #include "formats/rig.h"
 #include "libshared/atomic_output.h"
 #include "libshared/context.h"
@@ -13,7 +15,6 @@
 
 #include <epoxy/gl.h>
 #include <GLFW/glfw3.h>
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include <sys/resource.h>
@@ -67,7 +68,7 @@ void write_png(const std::vector<std::uint8_t>& rgb, int width, int height, cons
   cv::Mat image(height, width, CV_8UC3, const_cast<std::uint8_t*>(rgb.data())), bgr;
   cv::cvtColor(image, bgr, cv::COLOR_RGB2BGR);
   AtomicOutput out(path);
-  if (!cv::imwrite(out.temp_path().string(), bgr)) throw Error(path, "cannot write");
+  if (!gv::write_png(out.temp_path(), bgr)) throw Error(path, "cannot write");
   out.commit();
 }
 

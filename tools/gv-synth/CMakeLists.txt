@@ -7,5 +7,5 @@ gv_add_library(gv_synth SOURCES
   studio.cpp
   synth.cpp
   texture.cpp
-  LIBS gv_format_rig gv_format_mesh gv_format_capture gv_raster opencv_core opencv_imgcodecs)
+  LIBS gv_format_rig gv_format_mesh gv_format_capture gv_raster opencv_core)
 gv_add_tool(SOURCES main.cpp LIBS gv_synth)

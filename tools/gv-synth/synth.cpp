@@ -1,5 +1,7 @@
 #include "tools/gv-synth/synth.h"
 
+#include "formats/png.h"
+
 #include "formats/capture.h"
 #include "formats/mesh.h"
 #include "formats/rig.h"
@@ -16,7 +18,6 @@
 #include "tools/gv-synth/studio.h"
 
 #include <nlohmann/json.hpp>
-#include <opencv2/imgcodecs.hpp>
 
 #include <filesystem>
 #include <fstream>
@@ -91,7 +92,7 @@ struct TempTree {
 };
 
 void write_png(const fs::path& p, const cv::Mat& image) {
-  if (!cv::imwrite(p.string(), image)) throw Error(p.string(), "cannot write");
+  if (!gv::write_png(p, image)) throw Error(p.string(), "cannot write");
 }
 
 nlohmann::ordered_json motion_truth(const Actor& actor, const Motion& m) {
