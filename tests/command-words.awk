@@ -67,6 +67,7 @@ heredoc != "" { if ($0 ~ "^[ \t]*" heredoc "[ \t]*$") heredoc = ""; next }
       x = word[k]
       if (x == "for" || x == "select") break # the loop variable and its words
       if (x == "" || x in keywords || x ~ /^[A-Za-z_][A-Za-z0-9_]*\+?=/) continue
+      if (x == "command" && (word[k + 1] == "-v" || word[k + 1] == "-V")) break # asks, does not call
       if (x in wrappers) { skip = 1; continue }
       if (skip && (x ~ /^-/ || x ~ /^[0-9.]+[smh]?$/ || x == Q)) { if (x == "-u" || x == "-s") k++; continue }
       if (x ~ /^([A-Za-z]|\/(usr\/)?s?bin\/)[A-Za-z0-9._+-]*$/ && x != "MAKEVAR") print x
