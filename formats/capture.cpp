@@ -352,12 +352,14 @@ fs::path Capture::frame_file(const fs::path& folder, int frame) {
   std::error_code ec;
   const fs::path png = folder / (frame_name(frame) + ".png");
   if (fs::exists(png, ec)) return png;
-  for (const char* extension : {".jpg", ".jpeg", ".tif", ".tiff", ".dpx", ".exr", ".JPG", ".JPEG", ".TIF", ".TIFF",
-                                ".DPX", ".EXR", ".PNG"}) {
-    const fs::path path = folder / (frame_name(frame) + extension);
-    if (fs::exists(path, ec)) return path;
-  }
-  return {};
+  for (std::string extension : frame_image_extensions)
+    for (int upper = 0; upper < 2; ++upper) {
+      if (upper) std::transform(extension.begin(), extension.end(), extension.begin(), ::toupper);
+      const fs::path path = folder / (frame_name(frame) + extension);
+      if (fs::exists(path, ec)) return path;
+    }
+  const fs::path upper_png = folder / (frame_name(frame) + ".PNG");
+  return fs::exists(upper_png, ec) ? upper_png : fs::path();
 }
 
 fs::path Capture::image_path(const std::string& motion, int camera, int frame) const {

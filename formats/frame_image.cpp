@@ -40,10 +40,12 @@ ReadFrameImage module(const fs::path& frame) {
 
 } // namespace
 
+const char* const frame_image_extensions[6] = {".jpg", ".jpeg", ".tif", ".tiff", ".dpx", ".exr"};
+
 bool is_frame_image_extension(const fs::path& path) {
   std::string e = path.extension().string();
   std::transform(e.begin(), e.end(), e.begin(), [](unsigned char c) { return std::tolower(c); });
-  for (const char* known : {".jpg", ".jpeg", ".tif", ".tiff", ".dpx", ".exr"})
+  for (const char* known : frame_image_extensions)
     if (e == known) return true;
   return false;
 }

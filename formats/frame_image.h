@@ -13,6 +13,8 @@
 namespace gv {
 
 // The extensions of frames read by read_frame_image, lower case with the dot: ".jpg", ".exr", ...
+extern const char* const frame_image_extensions[6];
+// Whether PATH's extension, in any case, is one of them.
 bool is_frame_image_extension(const std::filesystem::path& path);
 
 // 8-bit BGR. Throws gv::Error(path, reason) for a file it cannot read, and when the module cannot be

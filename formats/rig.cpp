@@ -159,6 +159,21 @@ int read_size(const cv::FileNode& node, const std::string& key, const std::strin
   return int(n);
 }
 
+// Real calibrations print rotations to six or seven digits (|RᵀR − I| of 1e-5 to 1e-4 is normal): a
+// matrix that is a rotation to within 1e-2 is replaced by the nearest rotation (U·Vᵀ of its SVD), with a
+// note; one that is off by more, or mirrors, is no rotation at all and check_camera refuses it. Matrices
+// already within 1e-5 are kept as they are, so the rigs gv writes read back bit for bit.
+void orthonormalise_rotation(Camera& c, const std::string& file) {
+  if (!c.R.allFinite()) return;
+  const double off = (c.R.transpose() * c.R - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff();
+  if (off <= 1e-5 || off > 1e-2 || c.R.determinant() <= 0) return;
+  Eigen::JacobiSVD<Eigen::Matrix3d> svd(c.R, Eigen::ComputeFullU | Eigen::ComputeFullV);
+  c.R = svd.matrixU() * svd.matrixV().transpose();
+  std::ostringstream what;
+  what << file << ": camera " << c.name << ": R made orthonormal (max |RᵀR − I| was " << off << ")";
+  note(what.str());
+}
+
 Camera read_camera(const cv::FileNode& node, int i, const std::string& file) {
   Camera c;
   const std::string label = "#" + std::to_string(i);
@@ -251,21 +266,6 @@ int Rig::index(const std::string& name, const std::string& file) const {
   for (size_t i = 0; i < cameras.size(); ++i)
     if (cameras[i].name == name) return int(i);
   throw Error(file, "no camera named " + name);
-}
-
-// Real calibrations print rotations to six or seven digits (|RᵀR − I| of 1e-5 to 1e-4 is normal): a
-// matrix that is a rotation to within 1e-2 is replaced by the nearest rotation (U·Vᵀ of its SVD), with a
-// note; one that is off by more, or mirrors, is no rotation at all and check_camera refuses it. Matrices
-// already within 1e-5 are kept as they are, so the rigs gv writes read back bit for bit.
-void orthonormalise_rotation(Camera& c, const std::string& file) {
-  if (!c.R.allFinite()) return;
-  const double off = (c.R.transpose() * c.R - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff();
-  if (off <= 1e-5 || off > 1e-2 || c.R.determinant() <= 0) return;
-  Eigen::JacobiSVD<Eigen::Matrix3d> svd(c.R, Eigen::ComputeFullU | Eigen::ComputeFullV);
-  c.R = svd.matrixU() * svd.matrixV().transpose();
-  std::ostringstream what;
-  what << file << ": camera " << c.name << ": R made orthonormal (max |RᵀR − I| was " << off << ")";
-  note(what.str());
 }
 
 void check_camera(const Camera& c, const std::string& file) {

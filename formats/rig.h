@@ -46,9 +46,6 @@ Eigen::Matrix<double, 3, 4> read_projection_matrix(const std::string& path);
 // 1600×1200).
 Rig read_mit_calibration(const std::string& dir);
 
-// Replaces a camera's R by the nearest rotation when it is one to within 1e-2 but not to 1e-5, as printed
-// calibrations are; notes it with -v. Readers call it before check_camera.
-void orthonormalise_rotation(Camera& camera, const std::string& file);
 // Checks one camera's values; throws gv::Error(file, "camera NAME: reason").
 void check_camera(const Camera& camera, const std::string& file);
 

@@ -29,17 +29,7 @@ GeometryImage frame_image(const synth::Actor& actor, const std::string& motion, 
                           const Eigen::Matrix3d& turn = Eigen::Matrix3d::Identity()) {
   synth::Motion m = synth::make_motion(actor, motion, 1, frame + 1);
   Mesh posed = synth::pose_mesh(actor, m.poses[static_cast<std::size_t>(frame)]);
-  std::vector<sphmap::Vec3> sphere = sphmap::spherical_map(posed);
-  OpenMesh::VPropHandleT<OpenMesh::Vec3d> handle;
-  posed.add_property(handle, kSphereProperty);
-  for (auto v : posed.vertices()) {
-    const auto& s = sphere[static_cast<std::size_t>(v.idx())];
-    Eigen::Vector3d t = turn * Eigen::Vector3d(s[0], s[1], s[2]);
-    posed.property(handle, v) = OpenMesh::Vec3d(t.x(), t.y(), t.z());
-  }
-  remesh::RemeshOptions options;
-  options.size = size;
-  return remesh::remesh(remesh::spherical_mesh(posed, motion, true), options);
+  return remesh::testing::posed_image(std::move(posed), motion, size, turn);
 }
 
 struct Error {

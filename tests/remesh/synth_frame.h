@@ -12,6 +12,7 @@
 #include "tools/gv-synth/pose.h"
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 
 #include <string>
 #include <vector>
@@ -46,15 +47,34 @@ inline std::vector<LimbTip> limb_tips(const synth::Actor& actor) {
   return tips;
 }
 
+// Gives a posed skin its "sphere" property from gv-sphmap's stage, turned by `turn` (a sphere map
+// rotated against its surface, for the matching tests).
+inline void map_onto_sphere(Mesh& posed, const Eigen::Matrix3d& turn = Eigen::Matrix3d::Identity()) {
+  std::vector<sphmap::Vec3> sphere = sphmap::spherical_map(posed);
+  OpenMesh::VPropHandleT<OpenMesh::Vec3d> handle;
+  if (!posed.get_property_handle(handle, kSphereProperty)) posed.add_property(handle, kSphereProperty);
+  for (auto v : posed.vertices()) {
+    const auto& p = sphere[static_cast<std::size_t>(v.idx())];
+    const Eigen::Vector3d t = turn * Eigen::Vector3d(p[0], p[1], p[2]);
+    posed.property(handle, v) = OpenMesh::Vec3d(t.x(), t.y(), t.z());
+  }
+}
+
 // The posed skin with its "sphere" property from gv-sphmap's stage.
 inline Mesh mapped_frame(const synth::Actor& actor, const std::string& motion, std::uint64_t seed = 1) {
   synth::Motion m = synth::make_motion(actor, motion, seed, 1);
   Mesh posed = synth::pose_mesh(actor, m.poses.front());
-  std::vector<sphmap::Vec3> sphere = sphmap::spherical_map(posed);
-  OpenMesh::VPropHandleT<OpenMesh::Vec3d> handle;
-  if (!posed.get_property_handle(handle, kSphereProperty)) posed.add_property(handle, kSphereProperty);
-  for (auto v : posed.vertices()) posed.property(handle, v) = sphere[static_cast<std::size_t>(v.idx())];
+  map_onto_sphere(posed);
   return posed;
+}
+
+// The N×N geometry image of a posed skin, its sphere map turned by `turn` first.
+inline GeometryImage posed_image(Mesh posed, const std::string& name, int size,
+                                 const Eigen::Matrix3d& turn = Eigen::Matrix3d::Identity()) {
+  map_onto_sphere(posed, turn);
+  RemeshOptions options;
+  options.size = size;
+  return remesh(spherical_mesh(posed, name, true), options);
 }
 
 // Distance (world units) from each tip of the posed mesh to the geometry image's surface.
