@@ -1,5 +1,6 @@
 #include "formats/rig.h"
 #include "formats/png.h"
+#include "formats/yaml.h"
 
 #include "libshared/atomic_output.h"
 #include "libshared/context.h"
@@ -121,42 +122,43 @@ void silence_opencv() {
   (void)silenced;
 }
 
+// An !!opencv-matrix: rows, cols, dt (one channel) and rows × cols numbers in data.
 template <int Rows, int Cols>
-Eigen::Matrix<double, Rows, Cols> read_matrix(const cv::FileNode& node, const std::string& key,
+Eigen::Matrix<double, Rows, Cols> read_matrix(const YamlNode& node, const std::string& key,
                                               const std::string& file, const std::string& camera) {
-  const cv::FileNode n = node[key];
+  const std::string who = "camera " + camera + ": " + key;
+  const YamlNode n = node[key];
   if (n.empty()) throw Error(file, "camera " + camera + ": no " + key);
-  cv::Mat m;
-  if (n.isMap()) {
-    // OpenCV allocates and clears rows × cols elements before it looks at the data, so a hostile count
-    // would cost gigabytes and minutes: the shape is checked first (gv's matrices are at most 5 long).
-    const cv::FileNode rows = n["rows"], cols = n["cols"];
-    if (!rows.isInt() || !cols.isInt() || int(rows) < 1 || int(cols) < 1 || int(rows) > 16 || int(cols) > 16)
-      throw Error(file, "camera " + camera + ": " + key + " has no small positive rows and cols");
-    n >> m;
-  }
-  if (m.empty())
-    throw Error(file, "camera " + camera + ": " + key + " is not an !!opencv-matrix");
+  if (!n.is_map() || n["data"].empty()) throw Error(file, who + " is not an !!opencv-matrix");
+  const std::optional<long long> rows = n["rows"].integer(), cols = n["cols"].integer();
+  if (!rows || !cols || *rows < 1 || *cols < 1 || *rows > 16 || *cols > 16)
+    throw Error(file, who + " has no small positive rows and cols");
+  static const std::regex one_channel("1?[ucwsifdh]");
+  if (!std::regex_match(n["dt"].text(), one_channel)) throw Error(file, who + " has several channels or no dt");
   // dist may be written as a row (OpenCV's habit) or a column.
   const bool vector = Rows == 1 || Cols == 1;
-  if (!(m.rows == Rows && m.cols == Cols) && !(vector && m.rows == Cols && m.cols == Rows))
-    throw Error(file, "camera " + camera + ": " + key + " is " + std::to_string(m.rows) + "×" +
-                          std::to_string(m.cols) + ", not " + std::to_string(Rows) + "×" +
-                          std::to_string(Cols));
-  if (m.channels() != 1) throw Error(file, "camera " + camera + ": " + key + " has several channels");
-  m.convertTo(m, CV_64F);
-  if (vector && m.rows != Rows) m = m.t();
+  if (!(*rows == Rows && *cols == Cols) && !(vector && *rows == Cols && *cols == Rows))
+    throw Error(file, who + " is " + std::to_string(*rows) + "×" + std::to_string(*cols) + ", not " +
+                          std::to_string(Rows) + "×" + std::to_string(Cols));
+  const YamlNode data = n["data"];
+  if (!data.is_sequence() || data.size() != size_t(Rows * Cols))
+    throw Error(file, who + "'s data is not a sequence of " + std::to_string(Rows * Cols) + " numbers");
   Eigen::Matrix<double, Rows, Cols> e;
-  cv::cv2eigen(m, e);
+  for (int i = 0; i < Rows * Cols; ++i) {
+    const std::optional<double> v = data[size_t(i)].number();
+    if (!v) throw Error(file, who + "'s data is not a sequence of " + std::to_string(Rows * Cols) + " numbers");
+    e(i / Cols, i % Cols) = *v;  // row-major, as OpenCV writes; a vector's order is the same either way
+  }
   return e;
 }
 
-int read_size(const cv::FileNode& node, const std::string& key, const std::string& file,
-              const std::string& camera) {
-  const cv::FileNode n = node[key];
+int read_size(const YamlNode& node, const std::string& key, const std::string& file, const std::string& camera) {
+  const YamlNode n = node[key];
   if (n.empty()) throw Error(file, "camera " + camera + ": no " + key);
-  if (!n.isInt()) throw Error(file, "camera " + camera + ": " + key + " is not an integer");
-  return int(n);
+  const std::optional<long long> v = n.integer();
+  if (!v) throw Error(file, "camera " + camera + ": " + key + " is not an integer");
+  // Beyond int, the size check refuses it as out of range.
+  return int(std::clamp<long long>(*v, std::numeric_limits<int>::min(), std::numeric_limits<int>::max()));
 }
 
 // Real calibrations print rotations to six or seven digits (|RᵀR − I| of 1e-5 to 1e-4 is normal): a
@@ -174,14 +176,14 @@ void orthonormalise_rotation(Camera& c, const std::string& file) {
   note(what.str());
 }
 
-Camera read_camera(const cv::FileNode& node, int i, const std::string& file) {
+Camera read_camera(const YamlNode& node, int i, const std::string& file) {
   Camera c;
   const std::string label = "#" + std::to_string(i);
-  if (!node.isMap()) throw Error(file, "camera " + label + " is not a map");
-  const cv::FileNode name = node["name"];
+  if (!node.is_map()) throw Error(file, "camera " + label + " is not a map");
+  const YamlNode name = node["name"];
   if (name.empty()) throw Error(file, "camera " + label + ": no name");
-  if (!name.isString()) throw Error(file, "camera " + label + ": name is not a string");
-  c.name = std::string(name);
+  if (!name.is_scalar()) throw Error(file, "camera " + label + ": name is not a string");
+  c.name = name.text();
   const std::string who = c.name.empty() ? label : c.name;
   c.width = read_size(node, "width", file, who);
   c.height = read_size(node, "height", file, who);
@@ -296,42 +298,32 @@ void check_camera(const Camera& c, const std::string& file) {
 }
 
 Rig read_rig(const std::string& path) {
-  silence_opencv();
   const std::string text = read_text(path);
   if (text.find_first_not_of(" \t\r\n") == std::string::npos) throw Error(path, "empty file");
+  const YamlDocument yaml(text, path);
+  const YamlNode root = yaml.root();
+  if (!root.is_map()) throw Error(path, "not a map of cameras, up, floor and units");
+  const YamlNode cameras = root["cameras"];
+  if (cameras.empty()) throw Error(path, "no cameras");
+  if (!cameras.is_sequence()) throw Error(path, "cameras is not a sequence");
   Rig rig;
-  try {
-    cv::FileStorage fs(text, cv::FileStorage::READ | cv::FileStorage::MEMORY | cv::FileStorage::FORMAT_YAML);
-    if (!fs.isOpened()) throw Error(path, "not an OpenCV YAML file");
-    const cv::FileNode root = fs.root();
-    if (!root.isMap()) throw Error(path, "not a map of cameras, up, floor and units");
-    const cv::FileNode cameras = root["cameras"];
-    if (cameras.empty()) throw Error(path, "no cameras");
-    if (!cameras.isSeq()) throw Error(path, "cameras is not a sequence");
-    for (int i = 0; i < int(cameras.size()); ++i) rig.cameras.push_back(read_camera(cameras[i], i, path));
-    if (const cv::FileNode up = root["up"]; !up.empty()) {
-      if (!up.isSeq() || up.size() != 3) throw Error(path, "up is not a sequence of 3 numbers");
-      for (int k = 0; k < 3; ++k) {
-        if (!up[k].isReal() && !up[k].isInt()) throw Error(path, "up is not a sequence of 3 numbers");
-        rig.up[k] = double(up[k]);
-      }
+  for (size_t i = 0; i < cameras.size(); ++i) rig.cameras.push_back(read_camera(cameras[i], int(i), path));
+  if (const YamlNode up = root["up"]; !up.empty()) {
+    if (up.size() != 3) throw Error(path, "up is not a sequence of 3 numbers");
+    for (int k = 0; k < 3; ++k) {
+      const std::optional<double> v = up[size_t(k)].number();
+      if (!v) throw Error(path, "up is not a sequence of 3 numbers");
+      rig.up[k] = *v;
     }
-    if (const cv::FileNode floor = root["floor"]; !floor.empty()) {
-      if (!floor.isReal() && !floor.isInt()) throw Error(path, "floor is not a number");
-      rig.floor = double(floor);
-    }
-    if (const cv::FileNode units = root["units"]; !units.empty()) {
-      if (!units.isString()) throw Error(path, "units is not a string");
-      rig.units = std::string(units);
-    }
-  } catch (const Error&) {
-    throw;
-  } catch (const cv::Exception& e) {
-    throw Error(path, "not an OpenCV YAML file: " + describe(e));
-  } catch (const std::exception& e) {
-    // OpenCV's YAML parser lets the standard library's exceptions out on some malformed files (found by
-    // tests/fuzz/rig: std::length_error from a string of negative length).
-    throw Error(path, std::string("not an OpenCV YAML file: malformed (") + e.what() + ")");
+  }
+  if (const YamlNode floor = root["floor"]; !floor.empty()) {
+    const std::optional<double> v = floor.number();
+    if (!v) throw Error(path, "floor is not a number");
+    rig.floor = *v;
+  }
+  if (const YamlNode units = root["units"]; !units.empty()) {
+    if (!units.is_scalar() || units.number()) throw Error(path, "units is not a string");
+    rig.units = units.text();
   }
   check_rig(rig, path);
   return rig;

@@ -209,6 +209,11 @@ TEST(Rig, BadFiles) {
   expect_bad("%YAML:1.0\n---\ncameras:\n   - { name: a, width: 3", "not an OpenCV YAML file");
   expect_bad("%YAML:1.0\n---\ncameras: [ 1, 2 ]\n", "camera #0 is not a map");
   expect_bad("\x89PNG\r\n\x1a\n\0\0\0\rIHDR", "not an OpenCV YAML file");
+  // OpenCV 4.6's YAML parser looped forever on this one (tests/fuzz/regressions/rig).
+  expect_bad("%YAML:1.0\n t:0\n- \n-", "not an OpenCV YAML file: line 2:");
+  // libyaml's time grows with the square of the nesting: refused as it opens.
+  expect_bad("%YAML:1.0\n---\ncameras: " + std::string(100000, '['), "nested more than 64 deep");
+  expect_bad("%YAML:1.0\n---\na: &x [ 1 ]\ncameras: *x\n", "aliases (*name) are not read");
   expect_bad("just words\n", "");
   std::string whole = edited("name: cam1", "name: cam1");
   expect_bad(whole.substr(0, whole.size() * 2 / 3), "");
