@@ -5,8 +5,10 @@
 #include "libshared/context.h"
 #include "libshared/error.h"
 
+#include <openvdb/io/Compression.h>
 #include <openvdb/io/File.h>
 
+#include <array>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
@@ -14,6 +16,7 @@
 #include <map>
 #include <mutex>
 #include <sstream>
+#include <vector>
 
 namespace gv {
 namespace {
@@ -96,12 +99,216 @@ void check_metadata(Bytes& b) {
   }
 }
 
-// Walks the file's table of contents as OpenVDB 10 writes it (file version 222 and later): after the
-// header, the file metadata, the grid count, and per grid a descriptor (name, type, parent:
+// A name or type from the file, as a message quotes it: a hostile one may be a megabyte long.
+std::string as_quoted(const std::string& text) {
+  return "\"" + (text.size() <= 64 ? text : text.substr(0, 64) + "...") + "\"";
+}
+
+// How one grid's tree stores its values: gv reads the two grid types it writes.
+struct GridLayout {
+  std::uint64_t value_bytes = 0; // a value in the tree: the background, a tile, an inactive value
+  bool half = false;             // arrays saved as half floats ("_HalfFloat" after the grid type)
+  std::uint32_t compression = 0; // io::COMPRESS_* flags, the 4 bytes at the grid's offset
+  std::uint64_t saved_bytes() const { return half ? value_bytes / 2 : value_bytes; }
+};
+
+GridLayout grid_layout(const std::string& path, const std::string& name, std::string type) {
+  const std::string half = "_HalfFloat"; // io::HALF_FLOAT_TYPENAME_SUFFIX
+  GridLayout layout;
+  if (type.size() > half.size() && type.compare(type.size() - half.size(), half.size(), half) == 0) {
+    layout.half = true;
+    type.resize(type.size() - half.size());
+  }
+  if (type == "Tree_float_5_4_3") layout.value_bytes = 4;
+  else if (type == "Tree_vec3s_5_4_3") layout.value_bytes = 12;
+  else
+    throw Error(path, "grid " + as_quoted(name) + " is of type " + as_quoted(type) +
+                          "; gv reads FloatGrid (Tree_float_5_4_3) and Vec3SGrid (Tree_vec3s_5_4_3) grids");
+  return layout;
+}
+
+// A grid's transform: its map's type name, then the map's numbers as math/Maps.h reads them (Vec3d: 24
+// bytes, Mat4d: 128). A frustum map holds a box, a taper, a depth and a second map of its own: gv writes
+// none, so it is refused rather than sized.
+void check_transform(Bytes& b) {
+  static const std::map<std::string, std::uint64_t> sizes = {
+      {"AffineMap", 128},          // the matrix
+      {"UnitaryMap", 128},         // an AffineMap
+      {"ScaleMap", 5 * 24},        // scale, voxel size, inverse scale, its square, half of it
+      {"UniformScaleMap", 5 * 24}, // a ScaleMap
+      {"TranslationMap", 24},
+      {"ScaleTranslateMap", 6 * 24}, // the translation, then a ScaleMap's five
+      {"UniformScaleTranslateMap", 6 * 24}};
+  const std::string type = b.string();
+  auto size = sizes.find(type);
+  if (size == sizes.end())
+    throw Error(b.path, "a grid's transform is a " + as_quoted(type) + ", which gv does not read (it reads linear maps)");
+  b.skip(size->second);
+}
+
+// A node's bit mask (util::NodeMask) as the file holds it: bit i in 64-bit word i / 64.
+struct Mask {
+  std::vector<std::uint64_t> words;
+  bool on(std::uint32_t i) const { return (words[i >> 6] >> (i & 63)) & 1; }
+  std::uint32_t count() const {
+    std::uint32_t n = 0;
+    for (std::uint64_t w : words) n += static_cast<std::uint32_t>(__builtin_popcountll(w));
+    return n;
+  }
+};
+
+Mask read_mask(Bytes& b, std::uint32_t values) {
+  Mask mask{std::vector<std::uint64_t>(values / 64)};
+  b.read(mask.words.data(), values / 8);
+  return mask;
+}
+
+// A saved array of `bytes` bytes as io::readData reads it. A blosc or zip chunk starts with its length
+// (Int64), which OpenVDB allocates before it reads a byte of it (a file claiming 140 TB: bad_alloc); a
+// length of -n means n raw bytes, which OpenVDB 10 reads into the array before it compares n with the
+// array's size (a heap overflow). Blosc then trusts the sizes in its own 16-byte header.
+void check_data(Bytes& b, const GridLayout& g, std::uint64_t bytes) {
+  if (!(g.compression & (openvdb::io::COMPRESS_BLOSC | openvdb::io::COMPRESS_ZIP))) return b.skip(bytes);
+  std::int64_t length = 0;
+  b.read(&length, 8);
+  if (length <= 0) {
+    const std::uint64_t raw = 0 - static_cast<std::uint64_t>(length);
+    if (raw != bytes)
+      throw Error(b.path, "damaged: an uncompressed chunk of " + std::to_string(raw) + (raw == 1 ? " byte" : " bytes") +
+                              " where " + std::to_string(bytes) + " are expected");
+    return b.skip(raw);
+  }
+  const auto chunk = static_cast<std::uint64_t>(length);
+  if (chunk > b.end - b.pos)
+    throw Error(b.path, "damaged: a compressed chunk of " + std::to_string(chunk) + " bytes runs past the grid's end");
+  if (g.compression & openvdb::io::COMPRESS_BLOSC) {
+    // c-blosc's header: version, codec version, flags, type size, then uncompressed, block and
+    // compressed sizes (uint32 each).
+    std::uint32_t header[4] = {};
+    if (chunk < sizeof header) throw Error(b.path, "damaged: a blosc chunk shorter than its header");
+    b.read(header, sizeof header);
+    if (header[1] != bytes || header[3] != chunk)
+      throw Error(b.path, "damaged: a blosc chunk whose header disagrees with its size");
+    b.pos -= sizeof header;
+  }
+  b.skip(chunk);
+}
+
+// A node's `count` values as io::readCompressedValues reads them: a byte saying which inactive values
+// follow (none, one or two, and a mask choosing between them), then the array, which with mask
+// compression holds only the active values, as many as `active` has bits on.
+void check_values(Bytes& b, const GridLayout& g, const Mask& active, std::uint32_t count) {
+  namespace io = openvdb::io;
+  std::int8_t kind = 0;
+  b.read(&kind, 1);
+  if (kind < io::NO_MASK_OR_INACTIVE_VALS || kind > io::NO_MASK_AND_ALL_VALS)
+    throw Error(b.path, "damaged: an unknown kind of inactive values (" + std::to_string(kind) + ")");
+  if (kind == io::NO_MASK_AND_ONE_INACTIVE_VAL || kind == io::MASK_AND_ONE_INACTIVE_VAL) b.skip(g.value_bytes);
+  if (kind == io::MASK_AND_TWO_INACTIVE_VALS) b.skip(2 * g.value_bytes);
+  if (kind >= io::MASK_AND_NO_INACTIVE_VALS && kind <= io::MASK_AND_TWO_INACTIVE_VALS) b.skip(count / 8);
+  std::uint64_t saved = count;
+  if ((g.compression & io::COMPRESS_ACTIVE_MASK) && kind != io::NO_MASK_AND_ALL_VALS) saved = active.count();
+  if (g.half && saved == 0) return; // io::HalfReader reads nothing, not even a chunk's length
+  check_data(b, g, saved * g.saved_bytes());
+}
+
+// The values per node of a Tree_*_5_4_3 by level: a leaf (8³), a lower (16³) and an upper (32³) node.
+constexpr std::uint32_t kNodeValues[] = {512, 4096, 32768};
+
+// A node's topology: a leaf's is its value mask, kept in `leaves` to check its buffer by; an internal
+// node's is its child and value masks and its values, then its children in child-mask order.
+void check_node_topology(Bytes& b, const GridLayout& g, int level, std::vector<Mask>& leaves) {
+  const std::uint32_t values = kNodeValues[level];
+  if (level == 0) {
+    leaves.push_back(read_mask(b, values));
+    return;
+  }
+  const Mask children = read_mask(b, values), active = read_mask(b, values);
+  // OpenVDB keeps the two apart (a slot holds a child or a value); read as both, a child's pointer
+  // would be taken for a tile's value.
+  for (std::size_t w = 0; w < children.words.size(); ++w)
+    if (children.words[w] & active.words[w]) throw Error(b.path, "damaged: a node slot marked both child and value");
+  check_values(b, g, active, values);
+  for (std::uint32_t i = 0; i < values; ++i)
+    if (children.on(i)) check_node_topology(b, g, level - 1, leaves);
+}
+
+// The root: the background, the tile and child counts, the tiles (origin, value, active flag), the
+// children (origin, upper node). OpenVDB files the children by origin and reads their buffers in that
+// order, so children out of order (or twice at one origin, which leaks the first) are refused, and so
+// are origins off the 4096-voxel lattice that OpenVDB's own lookups assume.
+void check_root_topology(Bytes& b, const GridLayout& g, std::vector<Mask>& leaves) {
+  constexpr std::int32_t kUpperDim = 4096;
+  auto read_origin = [&] {
+    std::array<std::int32_t, 3> origin{};
+    b.read(origin.data(), sizeof origin);
+    for (std::int32_t c : origin)
+      if (c % kUpperDim != 0) throw Error(b.path, "damaged: a root tile or child off the 4096-voxel lattice");
+    return origin;
+  };
+  b.skip(g.value_bytes); // background
+  std::uint32_t tiles = 0, children = 0;
+  b.read(&tiles, 4);
+  b.read(&children, 4);
+  for (std::uint32_t i = 0; i < tiles; ++i) {
+    read_origin();
+    b.skip(g.value_bytes);
+    std::uint8_t active = 0; // read by OpenVDB straight into a bool
+    b.read(&active, 1);
+    if (active > 1) throw Error(b.path, "damaged: a root tile's active flag is " + std::to_string(active));
+  }
+  std::array<std::int32_t, 3> previous{};
+  for (std::uint32_t i = 0; i < children; ++i) {
+    auto origin = read_origin();
+    if (i > 0 && !(previous < origin)) throw Error(b.path, "damaged: the root's children are out of order");
+    previous = origin;
+    check_node_topology(b, g, 2, leaves);
+  }
+}
+
+// The leaf buffers, in the topology's order: each leaf's value mask again, then its 512 values. The
+// mask must be the topology's: OpenVDB skips it on a seekable file and counts the saved values by the
+// topology's mask.
+void check_leaf_buffers(Bytes& b, const GridLayout& g, const std::vector<Mask>& leaves) {
+  for (const Mask& topology : leaves) {
+    if (read_mask(b, kNodeValues[0]).words != topology.words)
+      throw Error(b.path, "damaged: a leaf's value mask differs from the grid's topology");
+    check_values(b, g, topology, kNodeValues[0]);
+  }
+}
+
+// One grid, from its offset to its end: the compression flags, the metadata, the transform, then (not for
+// an instance, which shares another grid's tree) the tree: a buffer count and the root's topology up to
+// the block offset, the leaf buffers from there to the end.
+void check_grid(const std::string& path, std::ifstream& in, const std::string& name, const std::string& type,
+                const std::int64_t (&offsets)[3]) {
+  GridLayout layout = grid_layout(path, name, type);
+  const auto start = static_cast<std::uint64_t>(offsets[0]), block = static_cast<std::uint64_t>(offsets[1]),
+             end = static_cast<std::uint64_t>(offsets[2]);
+  Bytes grid{path, in, start, end, "damaged: a grid's metadata runs past the grid's end"};
+  grid.read(&layout.compression, 4);
+  check_metadata(grid);
+  check_transform(grid);
+  if (grid.pos > block) throw Error(path, "damaged: a grid's metadata runs past its topology");
+  grid.end = block;
+  grid.damage = "damaged: a grid's topology runs past its buffers";
+  std::int32_t buffers = 0;
+  grid.read(&buffers, 4);
+  if (buffers != 1) throw Error(path, "damaged: a tree of " + std::to_string(buffers) + " buffers, not 1");
+  std::vector<Mask> leaves;
+  check_root_topology(grid, layout, leaves);
+  if (grid.pos != block) throw Error(path, "damaged: a grid's topology ends before its buffers");
+  Bytes leaf_buffers{path, in, block, end, "damaged: a grid's buffers run past the grid's end"};
+  check_leaf_buffers(leaf_buffers, layout, leaves);
+  if (leaf_buffers.pos != end) throw Error(path, "damaged: a grid's buffers end before the grid");
+}
+
+// Walks the file as OpenVDB 10 lays it out (file versions 222 and later) before OpenVDB reads a byte:
+// after the header, the file metadata, the grid count, and per grid a descriptor (name, type, parent:
 // length-prefixed strings; then the grid, block and end offsets), whose end offset is where the next
-// descriptor starts. At the grid offset: the compression flags, the grid's own metadata and its
-// transform's type name. OpenVDB itself trusts these numbers and, on a truncated file, can loop for
-// minutes over a garbage count; here every one is checked against the size.
+// descriptor starts, and the grid itself. OpenVDB trusts every count in it: it allocates what a count
+// says before reading, and on a truncated file it can loop for minutes over a garbage count; here each
+// one is checked against the grid's extent, so no allocation can exceed the file's size.
 void check_layout(const std::string& path, std::ifstream& in, std::uintmax_t size) {
   Bytes b{path, in, 8, size, "truncated: the file ends inside its OpenVDB table of contents"};
   std::uint32_t version = 0;
@@ -110,30 +317,33 @@ void check_layout(const std::string& path, std::ifstream& in, std::uintmax_t siz
   if (version > openvdb::OPENVDB_FILE_VERSION)
     throw Error(path, "OpenVDB file version " + std::to_string(version) + ", this gv reads versions up to " +
                           std::to_string(openvdb::OPENVDB_FILE_VERSION));
-  if (version < 222) return; // older layouts: left to OpenVDB
+  // Older layouts differ in every node (no mask compression), which the walk does not know.
+  if (version < openvdb::OPENVDB_FILE_VERSION_NODE_MASK_COMPRESSION)
+    throw Error(path, "OpenVDB file version " + std::to_string(version) + ", this gv reads versions " +
+                          std::to_string(openvdb::OPENVDB_FILE_VERSION_NODE_MASK_COMPRESSION) + " to " +
+                          std::to_string(openvdb::OPENVDB_FILE_VERSION));
   b.pos = kUuidOffset - 1;
   char has_offsets = 0;
   b.read(&has_offsets, 1);
   b.skip(kUuidLength);
   check_metadata(b);
-  if (!has_offsets) return;
+  // A stream written without offsets holds its grids back to back, read as the metadata says.
+  if (!has_offsets) throw Error(path, "an OpenVDB stream without grid offsets, which gv does not read");
   std::int32_t grids = 0;
   b.read(&grids, 4);
   if (grids < 0 || static_cast<std::uint64_t>(grids) > size) throw b.fail();
   for (std::int32_t i = 0; i < grids; ++i) {
-    b.skip(b.sized()); // name
-    b.skip(b.sized()); // type
-    b.skip(b.sized()); // parent
+    const std::string name = b.string(), type = b.string(), parent = b.string();
     std::int64_t offsets[3] = {};
     b.read(offsets, sizeof offsets);
-    if (offsets[0] < static_cast<std::int64_t>(b.pos) || offsets[2] < offsets[0] ||
+    // An instance shares another grid's tree and has no block offset of its own.
+    if (!parent.empty())
+      throw Error(path, "grid " + as_quoted(name) + " is an instance of grid " + as_quoted(parent) +
+                            ", which gv does not read");
+    if (offsets[0] < static_cast<std::int64_t>(b.pos) || offsets[1] < offsets[0] || offsets[2] < offsets[1] ||
         static_cast<std::uint64_t>(offsets[2]) > size)
       throw b.fail();
-    Bytes grid{path, in, static_cast<std::uint64_t>(offsets[0]), static_cast<std::uint64_t>(offsets[2]),
-               "damaged: a grid's metadata runs past the grid's end"};
-    grid.skip(4); // compression flags
-    check_metadata(grid);
-    grid.skip(grid.sized()); // the transform's map type
+    check_grid(path, in, name, type, offsets);
     b.pos = static_cast<std::uint64_t>(offsets[2]);
   }
 }

@@ -6,6 +6,8 @@
 
 #include <gtest/gtest.h>
 
+#include <bitset>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <random>
@@ -62,6 +64,33 @@ std::string error_of(const std::string& path, gv::VolumeGrids grids = gv::Volume
     return e.reason();
   }
   return "no error";
+}
+
+
+// The grid, block and end offsets in the table of contents of a file gv wrote: they follow the
+// descriptor's name, type and (empty) parent, which as one run of bytes appear nowhere else.
+struct GridOffsets {
+  std::size_t at; // where the three offsets are stored
+  std::int64_t grid, block, end;
+};
+GridOffsets grid_offsets(const std::string& bytes, const std::string& name, const std::string& type) {
+  auto sized = [](const std::string& text) {
+    const auto n = static_cast<std::uint32_t>(text.size());
+    return std::string(reinterpret_cast<const char*>(&n), 4) + text;
+  };
+  const std::string descriptor = sized(name) + sized(type) + sized("");
+  GridOffsets o{bytes.find(descriptor), 0, 0, 0};
+  EXPECT_NE(o.at, std::string::npos);
+  if (o.at == std::string::npos) return o;
+  o.at += descriptor.size();
+  std::memcpy(&o.grid, bytes.data() + o.at, 8);
+  std::memcpy(&o.block, bytes.data() + o.at + 8, 8);
+  std::memcpy(&o.end, bytes.data() + o.at + 16, 8);
+  return o;
+}
+
+void put_int64(std::string& bytes, std::size_t at, std::int64_t value) {
+  bytes.replace(at, 8, reinterpret_cast<const char*>(&value), 8);
 }
 
 } // namespace
@@ -143,6 +172,76 @@ TEST(Volume, BadFiles) {
   stretched->setTransform(std::make_shared<openvdb::math::Transform>(map));
   openvdb::io::File(dir / "stretched.vdb").write({stretched});
   EXPECT_EQ(error_of(dir / "stretched.vdb"), "grid \"occupancy\" has non-uniform voxels");
+}
+
+// The counts in a grid's tree, which OpenVDB allocates by before it reads what they count, are checked
+// against the grid's extent first; each file here is refused in one line, by read_volume and by
+// summarize_volume alike.
+TEST(Volume, HostileTrees) {
+  TempDir dir;
+  gv::write_volume(ball(), dir / "a.vdb");
+  const std::string bytes = bytes_of(dir / "a.vdb");
+  const GridOffsets occupancy = grid_offsets(bytes, "occupancy", "Tree_float_5_4_3");
+  ASSERT_NE(occupancy.at, std::string::npos);
+  // The first leaf's buffer: its value mask (64 bytes), the kind of its inactive values (all background
+  // in the ball: none saved), then the length of its blosc chunk.
+  const auto leaf = static_cast<std::size_t>(occupancy.block);
+  ASSERT_EQ(bytes[leaf + 64], 0);
+  const std::size_t chunk = leaf + 65;
+  std::int64_t length = 0;
+  std::memcpy(&length, bytes.data() + chunk, 8);
+  ASSERT_GT(length, 0);
+  std::size_t active = 0;
+  for (std::size_t i = 0; i < 64; ++i) active += std::bitset<8>(static_cast<unsigned char>(bytes[leaf + i])).count();
+  ASSERT_GT(active, 1u);
+
+  auto refusal = [&](const std::string& name, const std::string& hostile) {
+    write_bytes(dir / name, hostile);
+    const std::string reason = error_of(dir / name);
+    EXPECT_EQ(error_of(dir / name, gv::VolumeGrids::occupancy), reason);
+    try {
+      gv::summarize_volume(dir / name);
+      ADD_FAILURE() << name << " summarized";
+    } catch (const gv::Error& e) {
+      EXPECT_EQ(e.reason(), reason);
+    }
+    return reason;
+  };
+
+  std::string huge = bytes; // the fuzz finding: a chunk of 140 TB
+  put_int64(huge, chunk, std::int64_t(1) << 47);
+  EXPECT_EQ(refusal("huge.vdb", huge), "damaged: a compressed chunk of 140737488355328 bytes runs past the grid's end");
+
+  std::string short_raw = bytes; // read by OpenVDB 10 into the leaf's buffer before the sizes are compared
+  put_int64(short_raw, chunk, -1);
+  EXPECT_EQ(refusal("short-raw.vdb", short_raw),
+            "damaged: an uncompressed chunk of 1 byte where " + std::to_string(4 * active) + " are expected");
+  std::string long_raw = bytes;
+  put_int64(long_raw, chunk, -(std::int64_t(1) << 40));
+  EXPECT_EQ(refusal("long-raw.vdb", long_raw), "damaged: an uncompressed chunk of 1099511627776 bytes where " +
+                                                   std::to_string(4 * active) + " are expected");
+
+  // The colour grid is the last: its buffers cut short by one byte, its end offset with them, so that
+  // the table of contents agrees with the file's size.
+  const GridOffsets colour = grid_offsets(bytes, "colour", "Tree_vec3s_5_4_3");
+  ASSERT_EQ(static_cast<std::size_t>(colour.end), bytes.size());
+  std::string cut = bytes.substr(0, bytes.size() - 1);
+  put_int64(cut, colour.at + 16, colour.end - 1);
+  const std::string reason = refusal("cut-buffer.vdb", cut);
+  EXPECT_EQ(reason.rfind("damaged: a compressed chunk of ", 0), 0u) << reason;
+  EXPECT_NE(reason.find(" bytes runs past the grid's end"), std::string::npos) << reason;
+
+  // The block offset moved one byte into the topology: the topology then runs past it.
+  std::string early_block = bytes;
+  put_int64(early_block, occupancy.at + 8, occupancy.block - 1);
+  EXPECT_EQ(refusal("early-block.vdb", early_block), "damaged: a grid's topology runs past its buffers");
+
+  // Grid types the walk does not know, and instances, are refused by name.
+  std::string other_type = bytes;
+  other_type.replace(occupancy.at - 4 - 16 + 5, 5, "int32");
+  EXPECT_EQ(refusal("other-type.vdb", other_type),
+            "grid \"occupancy\" is of type \"Tree_int32_5_4_3\"; gv reads FloatGrid (Tree_float_5_4_3) and "
+            "Vec3SGrid (Tree_vec3s_5_4_3) grids");
 }
 
 TEST(Volume, WriteIsAtomic) {
