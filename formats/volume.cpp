@@ -13,6 +13,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <map>
 #include <mutex>
 #include <sstream>
@@ -47,7 +48,8 @@ struct Bytes {
   Error fail() const { return Error(path, damage); }
   void read(void* value, std::uint64_t bytes) {
     if (bytes > end - pos) throw fail();
-    in.seekg(static_cast<std::streamoff>(pos));
+    // A seek empties the stream's buffer; most reads follow the one before, with no seek needed.
+    if (in.tellg() != static_cast<std::streamoff>(pos)) in.seekg(static_cast<std::streamoff>(pos));
     in.read(static_cast<char*>(value), static_cast<std::streamsize>(bytes));
     if (!in) throw fail();
     pos += bytes;
@@ -70,10 +72,46 @@ struct Bytes {
   }
 };
 
+// A blosc chunk of `chunk` bytes that should hold `bytes`: c-blosc trusts the sizes in its 16-byte
+// header (version, codec version, flags, type size, then the uncompressed, block and compressed sizes,
+// uint32 each) over the buffer it is given, and OpenVDB allocates by them, so both must be the chunk's.
+void check_blosc_header(Bytes& b, std::uint64_t chunk, std::uint64_t bytes) {
+  std::uint32_t header[4] = {};
+  if (chunk < sizeof header) throw Error(b.path, "damaged: a blosc chunk shorter than its header");
+  b.read(header, sizeof header);
+  if (header[1] != bytes || header[3] != chunk)
+    throw Error(b.path, "damaged: a blosc chunk whose header disagrees with its size");
+  b.pos -= sizeof header;
+}
+
+// A delayed-load record (io::DelayedLoadMetadata) of `size` bytes: a leaf count, then two arrays of
+// that many, a byte and an Int64 per leaf, each a length and a blosc chunk, or a length of 0 and the raw
+// array; the second may be missing (a length of 2^32 - 1). OpenVDB allocates both by the count and by
+// the blosc headers before it reads them. Compressed, a record is far smaller than its count (a ball of
+// 120 voxels' radius: 3 MB of leaves, a record of a few hundred bytes), but each leaf holds at least its
+// 64-byte value mask in the grid, which bounds the count.
+void check_delayed_load(Bytes& b, std::uint32_t size) {
+  Bytes record{b.path, b.in, b.pos, b.pos + size, "damaged: a delayed-load record runs past its metadata"};
+  std::uint32_t count = 0;
+  record.read(&count, 4);
+  if (std::uint64_t{count} * 64 > b.end - b.pos)
+    throw Error(b.path, "damaged: a delayed-load record of more leaves than the grid can hold");
+  for (std::uint64_t element : {1, 8}) {
+    std::uint32_t bytes = 0;
+    record.read(&bytes, 4);
+    if (element == 8 && bytes == std::numeric_limits<std::uint32_t>::max()) break;
+    if (bytes == 0) {
+      record.skip(count * element);
+    } else {
+      check_blosc_header(record, bytes, count * element);
+      record.skip(bytes);
+    }
+  }
+}
+
 // A metadata map: a count, then per entry a name, a type and a sized value. OpenVDB reads a value of a
 // fixed-size type by its type whatever its size says, so a size that disagrees misaligns all that
-// follows (found by tests/fuzz/vdb: a vec3i relabelled vec4i, then a name of 1.7 GB); a delayed-load
-// record sizes two arrays by a count of its own, which must fit in the value.
+// follows (found by tests/fuzz/vdb: a vec3i relabelled vec4i, then a name of 1.7 GB).
 void check_metadata(Bytes& b) {
   static const std::map<std::string, std::uint32_t> fixed = {
       {"bool", 1},   {"int32", 4},  {"int64", 8},  {"float", 4},  {"double", 8}, {"vec2i", 8},
@@ -89,12 +127,7 @@ void check_metadata(Bytes& b) {
     if (auto it = fixed.find(type); it != fixed.end() && it->second != size)
       throw Error(b.path, "damaged: metadata of type " + type + " holds " + std::to_string(size) + " bytes, not " +
                               std::to_string(it->second));
-    if (type == "__delayedload" && size > 0) {
-      std::uint32_t count = 0;
-      b.read(&count, 4);
-      if (count > size) throw Error(b.path, "damaged: a delayed-load record larger than its metadata");
-      b.pos -= 4;
-    }
+    if (type == "__delayedload" && size > 0) check_delayed_load(b, size);
     b.skip(size);
   }
 }
@@ -166,7 +199,7 @@ Mask read_mask(Bytes& b, std::uint32_t values) {
 // A saved array of `bytes` bytes as io::readData reads it. A blosc or zip chunk starts with its length
 // (Int64), which OpenVDB allocates before it reads a byte of it (a file claiming 140 TB: bad_alloc); a
 // length of -n means n raw bytes, which OpenVDB 10 reads into the array before it compares n with the
-// array's size (a heap overflow). Blosc then trusts the sizes in its own 16-byte header.
+// array's size (a heap overflow).
 void check_data(Bytes& b, const GridLayout& g, std::uint64_t bytes) {
   if (!(g.compression & (openvdb::io::COMPRESS_BLOSC | openvdb::io::COMPRESS_ZIP))) return b.skip(bytes);
   std::int64_t length = 0;
@@ -181,16 +214,7 @@ void check_data(Bytes& b, const GridLayout& g, std::uint64_t bytes) {
   const auto chunk = static_cast<std::uint64_t>(length);
   if (chunk > b.end - b.pos)
     throw Error(b.path, "damaged: a compressed chunk of " + std::to_string(chunk) + " bytes runs past the grid's end");
-  if (g.compression & openvdb::io::COMPRESS_BLOSC) {
-    // c-blosc's header: version, codec version, flags, type size, then uncompressed, block and
-    // compressed sizes (uint32 each).
-    std::uint32_t header[4] = {};
-    if (chunk < sizeof header) throw Error(b.path, "damaged: a blosc chunk shorter than its header");
-    b.read(header, sizeof header);
-    if (header[1] != bytes || header[3] != chunk)
-      throw Error(b.path, "damaged: a blosc chunk whose header disagrees with its size");
-    b.pos -= sizeof header;
-  }
+  if (g.compression & openvdb::io::COMPRESS_BLOSC) check_blosc_header(b, chunk, bytes);
   b.skip(chunk);
 }
 

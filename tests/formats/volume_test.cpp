@@ -236,12 +236,52 @@ TEST(Volume, HostileTrees) {
   put_int64(early_block, occupancy.at + 8, occupancy.block - 1);
   EXPECT_EQ(refusal("early-block.vdb", early_block), "damaged: a grid's topology runs past its buffers");
 
-  // Grid types the walk does not know, and instances, are refused by name.
+  // A delayed-load record of 2^31 leaves: OpenVDB would allocate 18 GB for its two arrays.
+  std::string many_leaves = bytes;
+  const std::size_t record = many_leaves.find("__delayedload");
+  ASSERT_NE(record, std::string::npos);
+  many_leaves.replace(record + 17, 4, std::string("\0\0\0\x80", 4));
+  EXPECT_EQ(refusal("many-leaves.vdb", many_leaves), "damaged: a delayed-load record of more leaves than the grid can hold");
+
+  // An instance shares another grid's tree (OpenVDB writes one for a shallow copy).
+  auto shared = openvdb::FloatGrid::create();
+  shared->setName("occupancy");
+  auto copy = shared->copyGrid();
+  copy->setName("copy");
+  openvdb::io::File(dir / "instance.vdb").write({shared, copy});
+  EXPECT_EQ(refusal("instance.vdb", bytes_of(dir / "instance.vdb")),
+            "grid \"copy\" is an instance of grid \"occupancy\", which gv does not read");
+
+  // Grid types the walk does not know are refused by name.
   std::string other_type = bytes;
   other_type.replace(occupancy.at - 4 - 16 + 5, 5, "int32");
   EXPECT_EQ(refusal("other-type.vdb", other_type),
             "grid \"occupancy\" is of type \"Tree_int32_5_4_3\"; gv reads FloatGrid (Tree_float_5_4_3) and "
             "Vec3SGrid (Tree_vec3s_5_4_3) grids");
+}
+
+// A volume of many leaves: OpenVDB's delayed-load record in its metadata, a leaf count and two
+// compressed arrays of that many, is then far smaller than its count, and must not be taken for damage.
+TEST(Volume, ManyLeaves) {
+  TempDir dir;
+  gv::Volume volume;
+  volume.occupancy = openvdb::FloatGrid::create(0.0f);
+  volume.occupancy->setTransform(gv::volume_transform(0.01, Eigen::Vector3d::Zero()));
+  auto occupancy = volume.occupancy->getAccessor();
+  for (int i = 0; i < 13; ++i)
+    for (int j = 0; j < 13; ++j)
+      for (int k = 0; k < 13; ++k) occupancy.setValue(openvdb::Coord(8 * i, 8 * j, 8 * k), 1.0f);
+  ASSERT_EQ(volume.occupancy->tree().leafCount(), 13u * 13 * 13);
+  gv::write_volume(volume, dir / "leaves.vdb");
+  const std::string bytes = bytes_of(dir / "leaves.vdb");
+  const std::size_t record = bytes.find("__delayedload");
+  ASSERT_NE(record, std::string::npos);
+  std::uint32_t size = 0, count = 0;
+  std::memcpy(&size, bytes.data() + record + 13, 4);
+  std::memcpy(&count, bytes.data() + record + 17, 4);
+  EXPECT_EQ(count, 13u * 13 * 13);
+  EXPECT_LT(size, count);
+  EXPECT_EQ(gv::read_volume(dir / "leaves.vdb").occupancy->activeVoxelCount(), 13u * 13 * 13);
 }
 
 TEST(Volume, WriteIsAtomic) {
