@@ -9,6 +9,7 @@
 #include <openvdb/io/File.h>
 
 #include <array>
+#include <bit>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
@@ -183,17 +184,21 @@ void check_transform(Bytes& b) {
 struct Mask {
   std::vector<std::uint64_t> words;
   bool on(std::uint32_t i) const { return (words[i >> 6] >> (i & 63)) & 1; }
-  std::uint32_t count() const {
-    std::uint32_t n = 0;
-    for (std::uint64_t w : words) n += static_cast<std::uint32_t>(__builtin_popcountll(w));
-    return n;
-  }
 };
 
 Mask read_mask(Bytes& b, std::uint32_t values) {
   Mask mask{std::vector<std::uint64_t>(values / 64)};
   b.read(mask.words.data(), values / 8);
   return mask;
+}
+
+// A leaf's value mask (8³ bits), kept per leaf from the topology to check its buffer by.
+using LeafMask = std::array<std::uint64_t, 8>;
+
+std::uint32_t bits_on(const std::uint64_t* words, std::size_t count) {
+  std::uint32_t n = 0;
+  for (std::size_t i = 0; i < count; ++i) n += static_cast<std::uint32_t>(std::popcount(words[i]));
+  return n;
 }
 
 // A saved array of `bytes` bytes as io::readData reads it. A blosc or zip chunk starts with its length
@@ -220,8 +225,8 @@ void check_data(Bytes& b, const GridLayout& g, std::uint64_t bytes) {
 
 // A node's `count` values as io::readCompressedValues reads them: a byte saying which inactive values
 // follow (none, one or two, and a mask choosing between them), then the array, which with mask
-// compression holds only the active values, as many as `active` has bits on.
-void check_values(Bytes& b, const GridLayout& g, const Mask& active, std::uint32_t count) {
+// compression holds only the `active` ones (as many as the node's value mask has bits on).
+void check_values(Bytes& b, const GridLayout& g, std::uint32_t active, std::uint32_t count) {
   namespace io = openvdb::io;
   std::int8_t kind = 0;
   b.read(&kind, 1);
@@ -231,7 +236,7 @@ void check_values(Bytes& b, const GridLayout& g, const Mask& active, std::uint32
   if (kind == io::MASK_AND_TWO_INACTIVE_VALS) b.skip(2 * g.value_bytes);
   if (kind >= io::MASK_AND_NO_INACTIVE_VALS && kind <= io::MASK_AND_TWO_INACTIVE_VALS) b.skip(count / 8);
   std::uint64_t saved = count;
-  if ((g.compression & io::COMPRESS_ACTIVE_MASK) && kind != io::NO_MASK_AND_ALL_VALS) saved = active.count();
+  if ((g.compression & io::COMPRESS_ACTIVE_MASK) && kind != io::NO_MASK_AND_ALL_VALS) saved = active;
   if (g.half && saved == 0) return; // io::HalfReader reads nothing, not even a chunk's length
   check_data(b, g, saved * g.saved_bytes());
 }
@@ -241,10 +246,10 @@ constexpr std::uint32_t kNodeValues[] = {512, 4096, 32768};
 
 // A node's topology: a leaf's is its value mask, kept in `leaves` to check its buffer by; an internal
 // node's is its child and value masks and its values, then its children in child-mask order.
-void check_node_topology(Bytes& b, const GridLayout& g, int level, std::vector<Mask>& leaves) {
+void check_node_topology(Bytes& b, const GridLayout& g, int level, std::vector<LeafMask>& leaves) {
   const std::uint32_t values = kNodeValues[level];
   if (level == 0) {
-    leaves.push_back(read_mask(b, values));
+    b.read(leaves.emplace_back().data(), sizeof(LeafMask));
     return;
   }
   const Mask children = read_mask(b, values), active = read_mask(b, values);
@@ -252,7 +257,7 @@ void check_node_topology(Bytes& b, const GridLayout& g, int level, std::vector<M
   // would be taken for a tile's value.
   for (std::size_t w = 0; w < children.words.size(); ++w)
     if (children.words[w] & active.words[w]) throw Error(b.path, "damaged: a node slot marked both child and value");
-  check_values(b, g, active, values);
+  check_values(b, g, bits_on(active.words.data(), active.words.size()), values);
   for (std::uint32_t i = 0; i < values; ++i)
     if (children.on(i)) check_node_topology(b, g, level - 1, leaves);
 }
@@ -261,7 +266,7 @@ void check_node_topology(Bytes& b, const GridLayout& g, int level, std::vector<M
 // children (origin, upper node). OpenVDB files the children by origin and reads their buffers in that
 // order, so children out of order (or twice at one origin, which leaks the first) are refused, and so
 // are origins off the 4096-voxel lattice that OpenVDB's own lookups assume.
-void check_root_topology(Bytes& b, const GridLayout& g, std::vector<Mask>& leaves) {
+void check_root_topology(Bytes& b, const GridLayout& g, std::vector<LeafMask>& leaves) {
   constexpr std::int32_t kUpperDim = 4096;
   auto read_origin = [&] {
     std::array<std::int32_t, 3> origin{};
@@ -293,17 +298,18 @@ void check_root_topology(Bytes& b, const GridLayout& g, std::vector<Mask>& leave
 // The leaf buffers, in the topology's order: each leaf's value mask again, then its 512 values. The
 // mask must be the topology's: OpenVDB skips it on a seekable file and counts the saved values by the
 // topology's mask.
-void check_leaf_buffers(Bytes& b, const GridLayout& g, const std::vector<Mask>& leaves) {
-  for (const Mask& topology : leaves) {
-    if (read_mask(b, kNodeValues[0]).words != topology.words)
-      throw Error(b.path, "damaged: a leaf's value mask differs from the grid's topology");
-    check_values(b, g, topology, kNodeValues[0]);
+void check_leaf_buffers(Bytes& b, const GridLayout& g, const std::vector<LeafMask>& leaves) {
+  for (const LeafMask& topology : leaves) {
+    LeafMask mask;
+    b.read(mask.data(), sizeof mask);
+    if (mask != topology) throw Error(b.path, "damaged: a leaf's value mask differs from the grid's topology");
+    check_values(b, g, bits_on(mask.data(), mask.size()), kNodeValues[0]);
   }
 }
 
-// One grid, from its offset to its end: the compression flags, the metadata, the transform, then (not for
-// an instance, which shares another grid's tree) the tree: a buffer count and the root's topology up to
-// the block offset, the leaf buffers from there to the end.
+// One grid, from its offset to its end: the compression flags, the metadata, the transform, then the
+// tree: a buffer count and the root's topology up to the block offset, the leaf buffers from there to the
+// end. OpenVDB reads the buffers straight after the topology, so the two must meet at the block offset.
 void check_grid(const std::string& path, std::ifstream& in, const std::string& name, const std::string& type,
                 const std::int64_t (&offsets)[3]) {
   GridLayout layout = grid_layout(path, name, type);
@@ -319,7 +325,7 @@ void check_grid(const std::string& path, std::ifstream& in, const std::string& n
   std::int32_t buffers = 0;
   grid.read(&buffers, 4);
   if (buffers != 1) throw Error(path, "damaged: a tree of " + std::to_string(buffers) + " buffers, not 1");
-  std::vector<Mask> leaves;
+  std::vector<LeafMask> leaves;
   check_root_topology(grid, layout, leaves);
   if (grid.pos != block) throw Error(path, "damaged: a grid's topology ends before its buffers");
   Bytes leaf_buffers{path, in, block, end, "damaged: a grid's buffers run past the grid's end"};
