@@ -76,11 +76,12 @@ struct Bytes {
 // A blosc chunk of `chunk` bytes that should hold `bytes`: c-blosc trusts the sizes in its 16-byte
 // header (version, codec version, flags, type size, then the uncompressed, block and compressed sizes,
 // uint32 each) over the buffer it is given, and OpenVDB allocates by them, so both must be the chunk's.
-void check_blosc_header(Bytes& b, std::uint64_t chunk, std::uint64_t bytes) {
+// An array of fewer bytes than `padded` may have been padded to that many before it was compressed.
+void check_blosc_header(Bytes& b, std::uint64_t chunk, std::uint64_t bytes, std::uint64_t padded = 0) {
   std::uint32_t header[4] = {};
   if (chunk < sizeof header) throw Error(b.path, "damaged: a blosc chunk shorter than its header");
   b.read(header, sizeof header);
-  if (header[1] != bytes || header[3] != chunk)
+  if ((header[1] != bytes && !(bytes < padded && header[1] == padded)) || header[3] != chunk)
     throw Error(b.path, "damaged: a blosc chunk whose header disagrees with its size");
   b.pos -= sizeof header;
 }
@@ -104,7 +105,9 @@ void check_delayed_load(Bytes& b, std::uint32_t size) {
     if (bytes == 0) {
       record.skip(count * element);
     } else {
-      check_blosc_header(record, bytes, count * element);
+      // compression::bloscCompress pads an array of 48 to 127 bytes to 128 (BLOSC_PAD_BYTES), which
+      // compression::bloscDecompress accepts for any array up to 128 bytes.
+      check_blosc_header(record, bytes, count * element, 128);
       record.skip(bytes);
     }
   }

@@ -260,28 +260,39 @@ TEST(Volume, HostileTrees) {
             "Vec3SGrid (Tree_vec3s_5_4_3) grids");
 }
 
-// A volume of many leaves: OpenVDB's delayed-load record in its metadata, a leaf count and two
-// compressed arrays of that many, is then far smaller than its count, and must not be taken for damage.
+// Volumes of many leaves: OpenVDB's delayed-load record in a grid's metadata (a leaf count and two
+// compressed arrays of that many) is then far smaller than its count, and must not be taken for damage;
+// a record of 48 to 127 leaves holds its mask array padded to 128 bytes.
 TEST(Volume, ManyLeaves) {
   TempDir dir;
-  gv::Volume volume;
-  volume.occupancy = openvdb::FloatGrid::create(0.0f);
-  volume.occupancy->setTransform(gv::volume_transform(0.01, Eigen::Vector3d::Zero()));
-  auto occupancy = volume.occupancy->getAccessor();
-  for (int i = 0; i < 13; ++i)
-    for (int j = 0; j < 13; ++j)
-      for (int k = 0; k < 13; ++k) occupancy.setValue(openvdb::Coord(8 * i, 8 * j, 8 * k), 1.0f);
-  ASSERT_EQ(volume.occupancy->tree().leafCount(), 13u * 13 * 13);
-  gv::write_volume(volume, dir / "leaves.vdb");
-  const std::string bytes = bytes_of(dir / "leaves.vdb");
-  const std::size_t record = bytes.find("__delayedload");
-  ASSERT_NE(record, std::string::npos);
-  std::uint32_t size = 0, count = 0;
-  std::memcpy(&size, bytes.data() + record + 13, 4);
-  std::memcpy(&count, bytes.data() + record + 17, 4);
-  EXPECT_EQ(count, 13u * 13 * 13);
-  EXPECT_LT(size, count);
-  EXPECT_EQ(gv::read_volume(dir / "leaves.vdb").occupancy->activeVoxelCount(), 13u * 13 * 13);
+  for (int side : {4, 13}) {
+    const auto leaves = static_cast<std::uint32_t>(side * side * side);
+    gv::Volume volume;
+    volume.occupancy = openvdb::FloatGrid::create(0.0f);
+    volume.occupancy->setTransform(gv::volume_transform(0.01, Eigen::Vector3d::Zero()));
+    auto occupancy = volume.occupancy->getAccessor();
+    for (int i = 0; i < side; ++i)
+      for (int j = 0; j < side; ++j)
+        for (int k = 0; k < side; ++k) occupancy.setValue(openvdb::Coord(8 * i, 8 * j, 8 * k), 1.0f);
+    ASSERT_EQ(volume.occupancy->tree().leafCount(), leaves);
+    gv::write_volume(volume, dir / "leaves.vdb");
+    const std::string bytes = bytes_of(dir / "leaves.vdb");
+    const std::size_t record = bytes.find("__delayedload");
+    ASSERT_NE(record, std::string::npos);
+    std::uint32_t size = 0, count = 0, mask_chunk = 0, mask_bytes = 0;
+    std::memcpy(&size, bytes.data() + record + 13, 4);
+    std::memcpy(&count, bytes.data() + record + 17, 4);
+    std::memcpy(&mask_chunk, bytes.data() + record + 21, 4);
+    std::memcpy(&mask_bytes, bytes.data() + record + 29, 4); // the blosc header's uncompressed size
+    EXPECT_EQ(count, leaves);
+    if (side == 4) {
+      EXPECT_EQ(mask_bytes, 128u);
+    } else {
+      EXPECT_LT(size, count);
+    }
+    EXPECT_GT(mask_chunk, 0u);
+    EXPECT_EQ(gv::read_volume(dir / "leaves.vdb").occupancy->activeVoxelCount(), leaves) << side;
+  }
 }
 
 TEST(Volume, WriteIsAtomic) {
