@@ -15,7 +15,7 @@
 #include "libshared/camera_colour.h"
 #include "libshared/mesh_arrays.h"
 #include "libshared/point_mesh_distance.h"
-#include "tools/gv-hull/visual_hull.h"
+#include "libshared/visual_hull.h"
 #include "tools/gv-mc/marching_cubes.h"
 #include "tools/gv-mc/surface.h"
 #include "tools/gv-photohull/photo_hull.h"
@@ -48,7 +48,7 @@ int frame(const std::string& name, const std::string& dir, const std::string& mo
   gv::HullOptions hull_options;
   hull_options.voxel = voxel;
   Clock hull_clock;
-  const gv::VoxelGrid hull = gv::visual_hull(capture.rig(), masks, hull_options);
+  const gv::VoxelGrid hull = gv::visual_hull(capture.rig().cameras, masks, hull_options);
   report("hull", hull_clock);
   Clock photo_clock;
   const gv::PhotoHull photo = gv::photo_hull(cameras, images, masks, hull, gv::PhotoHullOptions{});

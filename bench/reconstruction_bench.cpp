@@ -28,7 +28,7 @@
 #include "libshared/parallel_for.h"
 #include "libshared/point_mesh_distance.h"
 #include "libshared/surface_view.h"
-#include "tools/gv-hull/visual_hull.h"
+#include "libshared/visual_hull.h"
 #include "tools/gv-mc/genus_zero.h"
 #include "tools/gv-mc/marching_cubes.h"
 #include "tools/gv-mc/surface.h"
@@ -196,10 +196,10 @@ int carve(const std::string& name, const std::string& dir, const std::string& mo
   // The whole of visual_hull, which the peer's row is compared with, then its phases apart: the box
   // from the silhouette cones, then the carve in that box.
   gv::VoxelGrid hull;
-  best_of(name + "/gv_hull_masks_in_memory", [&] { hull = gv::visual_hull(capture.rig(), masks, options); });
+  best_of(name + "/gv_hull_masks_in_memory", [&] { hull = gv::visual_hull(capture.rig().cameras, masks, options); });
   gv::HullOptions boxed = options;
-  best_of(name + "/gv_hull_box", [&] { boxed.box = gv::silhouette_box(capture.rig(), masks, 0, true); });
-  best_of(name + "/gv_hull_carve_in_box", [&] { gv::visual_hull(capture.rig(), masks, boxed); });
+  best_of(name + "/gv_hull_box", [&] { boxed.box = gv::silhouette_box(capture.rig().cameras, masks, 0, true); });
+  best_of(name + "/gv_hull_carve_in_box", [&] { gv::visual_hull(capture.rig().cameras, masks, boxed); });
   best_of(name + "/gv_hull_write_vdb", [&] { gv::write_volume(gv::volume_from_grid(hull), out + "/hull.vdb"); });
   row(name + "/voxels", static_cast<double>(hull.value.size()), "");
   row(name + "/occupied", static_cast<double>(hull.occupied()), "");

@@ -1,7 +1,8 @@
 # One library per file format (gv_format_NAME), each with its round-trip tests in tests/formats/.
 gv_add_library(gv_format_motion_graph SOURCES motion_graph.cpp LIBS nlohmann_json::nlohmann_json)
 gv_add_library(gv_format_png SOURCES png.cpp LIBS opencv_core PNG::PNG)
-gv_add_library(gv_format_rig SOURCES rig.cpp yaml.cpp LIBS gv_format_png opencv_core PkgConfig::YAML)
+gv_add_library(gv_format_rig SOURCES rig.cpp yaml.cpp LIBS opencv_core PkgConfig::YAML)
+gv_add_library(gv_format_calibration SOURCES calibration.cpp LIBS gv_format_rig)
 gv_add_library(gv_format_capture SOURCES capture.cpp frame_image.cpp
   LIBS gv_format_rig gv_format_png opencv_core opencv_imgproc ${CMAKE_DL_LIBS})
 # JPEG, TIFF, DPX and EXR frames: OpenImageIO in a module that a capture loads when it meets one.

@@ -149,6 +149,20 @@ bool encode(std::FILE* out, const cv::Mat& image, std::vector<png_bytep>& rows) 
 
 } // namespace
 
+std::optional<cv::Size> png_size(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  unsigned char h[24];
+  if (!in.read(reinterpret_cast<char*>(h), sizeof h)) return std::nullopt;
+  if (!is_png(std::vector<unsigned char>(h, h + 8)) || std::memcmp(h + 12, "IHDR", 4) != 0) return std::nullopt;
+  auto be32 = [&](int at) {
+    return int((unsigned(h[at]) << 24) | (unsigned(h[at + 1]) << 16) | (unsigned(h[at + 2]) << 8) |
+               unsigned(h[at + 3]));
+  };
+  const cv::Size size(be32(16), be32(20));
+  if (size.width <= 0 || size.height <= 0) return std::nullopt;
+  return size;
+}
+
 bool write_png(const fs::path& path, const cv::Mat& image) {
   if (image.empty() || (image.type() != CV_8UC1 && image.type() != CV_8UC3)) return false;
   std::vector<png_bytep> rows(static_cast<std::size_t>(image.rows));

@@ -5,6 +5,7 @@
 #include <opencv2/core.hpp>
 
 #include <filesystem>
+#include <optional>
 
 namespace gv {
 
@@ -15,6 +16,10 @@ enum class PngChannels { grey, bgr };
 // grey with 0.299 R + 0.587 G + 0.114 B). gv::Error(path, ...) when it is missing, empty, not a PNG,
 // truncated or corrupt, with nothing printed on stderr.
 cv::Mat read_png(const std::filesystem::path& path, PngChannels channels);
+
+// The width and height in a PNG's header (its IHDR chunk), without decoding the image; nullopt when the
+// file cannot be read or does not begin as a PNG.
+std::optional<cv::Size> png_size(const std::filesystem::path& path);
 
 } // namespace gv
 

@@ -1,6 +1,6 @@
 #pragma once
 // A rig: the calibrated cameras of a capture, in cameras.yaml (OpenCV FileStorage YAML, DESIGN.md §3),
-// plus which way is up and where the floor is. Readers convert the public calibrations of
+// plus which way is up and where the floor is. formats/calibration.h reads the public calibrations of
 // ../shared/data into it.
 #include "libshared/camera.h"
 
@@ -28,25 +28,14 @@ Rig read_rig(const std::string& path);
 // Writes atomically; provenance in a comment. Byte-stable for the same rig.
 void write_rig(const Rig& rig, const std::string& path);
 
-// Middlebury `*_par.txt`: count, then `name.png k11..k33 r11..r33 t1 t2 t3` per line; P = K[R|t].
-// Image sizes are read from the PNGs beside the file when present (else 640×480, the data sets' size).
-Rig read_middlebury_par(const std::string& path);
-// Tsinghua dome `calibParams*.txt`: per camera an index, K (3 rows), two radial coefficients (k1 k2),
-// [R|t] (3 rows of 4). Image size from images/ beside it when present (else 1024×768). The world is
-// camera 0's frame: up is estimated as the normal of the camera ring, the floor as the lowest point of a
-// coarse visual hull of silhouettes/ beside it, units "dm"; the rig's comment says so.
-Rig read_tsinghua_calib(const std::string& path);
-// One 3×4 projection matrix per camera (the MIT set's Camera<c>.Pmat.cal: 3 lines of 4 numbers),
-// decomposed into K (positive diagonal), R (a rotation) and t with K[R|t] = P up to scale.
-Camera camera_from_projection(const Eigen::Matrix<double, 3, 4>& P, const std::string& name, int width,
-                              int height, const std::string& file);
-Eigen::Matrix<double, 3, 4> read_projection_matrix(const std::string& path);
-// The MIT set's calibration folder: Camera1.Pmat.cal, Camera2.Pmat.cal, ... as cameras cam1, cam2, ...;
-// metres, y up, floor y = 0. Image size from ../silhouettes/Silhouette<c>_0000.png when present (else
-// 1600×1200).
-Rig read_mit_calibration(const std::string& dir);
-
 // Checks one camera's values; throws gv::Error(file, "camera NAME: reason").
 void check_camera(const Camera& camera, const std::string& file);
+// Checks a whole rig: its cameras, unique names, a unit up, a finite floor, units; gv::Error(file, ...).
+void check_rig(const Rig& rig, const std::string& file);
+// Real calibrations print rotations to six or seven digits (|RᵀR − I| of 1e-5 to 1e-4 is normal): a
+// matrix that is a rotation to within 1e-2 is replaced by the nearest rotation (U·Vᵀ of its SVD), with a
+// note; one that is off by more, or mirrors, is no rotation at all and check_camera refuses it. Matrices
+// already within 1e-5 are kept as they are, so the rigs gv writes read back bit for bit.
+void orthonormalise_rotation(Camera& camera, const std::string& file);
 
 } // namespace gv

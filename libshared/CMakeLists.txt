@@ -14,6 +14,7 @@ add_library(gv_shared STATIC
   octahedral_representative.cpp
   point_mesh_distance.cpp
   progress.cpp
+  read_text.cpp
   sphere_embedding.cpp
   sphere_locator.cpp
   stats.cpp
@@ -33,3 +34,4 @@ target_link_libraries(gv_cli PUBLIC gv_shared CLI11::CLI11)
 gv_add_library(gv_raster SOURCES raster.cpp)
 gv_add_library(gv_camera_colour SOURCES camera_colour.cpp visibility.cpp LIBS gv_raster opencv_core)
 gv_add_library(gv_surface_view SOURCES surface_view.cpp LIBS gv_raster opencv_core)
+gv_add_library(gv_visual_hull SOURCES visual_hull.cpp LIBS opencv_core)

@@ -31,15 +31,18 @@ The layout is recognised from the files of _DATASET_:
 *Tsinghua* capture dome (*calibParams\*.txt*: K with its skew term, radial k1 k2, [R|t])
 	Cameras *cam00*, *cam01*, ...; the colour images from _images/_ and the RGB silhouettes of
 	_silhouettes/_ written as 8-bit grey masks. The world is camera 0's frame, whose units are not
-	stated: *units* is *dm*, *up* is -y and the floor is at up·X = -8.9, inferred from the visual hull
-	(the cameras.yaml says so in a comment). Motion *static*.
+	stated: *units* is *dm*, *up* is the normal of the ring of cameras (some 24° from camera 0's -y),
+	and the floor is the lowest point of the visual hull of the first frame's silhouettes, or, without
+	silhouettes, at the feet that the data set's README gives (the cameras.yaml says which in a
+	comment). Motion *static*.
 
 *MIT* articulated mesh animation (*calibration/Camera\*.Pmat.cal*: one 3×4 projection matrix each)
 	Each matrix is decomposed by RQ into K (positive diagonal, K(2,2) = 1), R (a rotation) and t.
 	Cameras *cam1* ... *cam8*; the soft-edged silhouettes are linked as masks (readers threshold them
 	at 128); no colour images. Metres, y up, floor y = 0. Motion *crane*.
 
-Every calibration value is checked (finite K with positive focal lengths, R a rotation to 1e-6,
+A calibration states no image size: each camera's *width* and *height* are those of its first image,
+else of its first mask. Every calibration value is checked (finite K with positive focal lengths, R a rotation to 1e-6,
 positive image sizes, unique names). The tree is built in a hidden folder beside _CAPTURE_ and renamed
 into place at the end: a failure leaves nothing behind.
 

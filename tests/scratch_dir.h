@@ -14,4 +14,16 @@ inline std::filesystem::path scratch_dir(const std::string& name) {
   return pattern;
 }
 
+// A scratch_dir that is removed with everything in it when the scope ends.
+struct ScratchFolder {
+  std::filesystem::path dir;
+  explicit ScratchFolder(const std::string& name) : dir(scratch_dir(name)) {}
+  ~ScratchFolder() {
+    std::error_code ec;
+    std::filesystem::remove_all(dir, ec);
+  }
+  ScratchFolder(const ScratchFolder&) = delete;
+  ScratchFolder& operator=(const ScratchFolder&) = delete;
+};
+
 } // namespace gv::test

@@ -4,6 +4,7 @@ gv_add_unit_test(test_motion_graph SOURCES motion_graph_test.cpp LIBS gv_format_
 gv_add_unit_test(test_geometry_image SOURCES geometry_image_test.cpp LIBS gv_format_geometry_image)
 gv_add_unit_test(test_png SOURCES png_test.cpp LIBS gv_format_png opencv_imgcodecs)
 gv_add_unit_test(test_rig SOURCES rig_test.cpp LIBS gv_format_rig)
+gv_add_unit_test(test_calibration SOURCES calibration_test.cpp LIBS gv_format_calibration)
 gv_add_unit_test(test_capture SOURCES capture_test.cpp LIBS gv_format_capture opencv_imgcodecs OpenEXR::OpenEXR)
 gv_add_unit_test(test_mesh SOURCES mesh_test.cpp LIBS gv_format_mesh)
 add_dependencies(test_mesh gv-testgen)

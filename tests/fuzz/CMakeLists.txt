@@ -7,9 +7,9 @@ target_link_libraries(gv_fuzz PUBLIC gv_shared)
 
 set(gv_fuzz_targets
   "rig: gv_format_rig"
-  "middlebury: gv_format_rig"
-  "tsinghua: gv_format_rig"
-  "mit: gv_format_rig"
+  "middlebury: gv_format_calibration"
+  "tsinghua: gv_format_calibration"
+  "mit: gv_format_calibration"
   "capture: gv_format_capture"
   "ply: gv_format_mesh"
   "obj: gv_format_mesh"

@@ -1,5 +1,5 @@
 // A Middlebury `*_par.txt` calibration through read_middlebury_par (gv-import).
-#include "formats/rig.h"
+#include "formats/calibration.h"
 #include "tests/fuzz/fuzz.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {

@@ -1,6 +1,6 @@
 // The MIT set's calibration folder through read_mit_calibration (gv-import): the input is
 // Camera1.Pmat.cal, a 3×4 projection matrix decomposed into K, R and t.
-#include "formats/rig.h"
+#include "formats/calibration.h"
 #include "tests/fuzz/fuzz.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {

@@ -1,5 +1,5 @@
 // A Tsinghua dome `calibParams*.txt` calibration through read_tsinghua_calib (gv-import).
-#include "formats/rig.h"
+#include "formats/calibration.h"
 #include "tests/fuzz/fuzz.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {

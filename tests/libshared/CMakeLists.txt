@@ -14,3 +14,4 @@ gv_add_unit_test(test_octahedral SOURCES octahedral_test.cpp geometry_image_norm
 gv_add_unit_test(test_spherical SOURCES sphere_embedding_test.cpp sphere_locator_test.cpp LIBS gv_format_mesh)
 gv_add_unit_test(test_camera_colour SOURCES camera_colour_test.cpp LIBS gv_camera_colour)
 gv_add_unit_test(test_raster SOURCES raster_test.cpp LIBS gv_raster)
+gv_add_unit_test(test_visual_hull SOURCES visual_hull_test.cpp LIBS gv_visual_hull)

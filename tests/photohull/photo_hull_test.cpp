@@ -1,7 +1,7 @@
 // The photo hull of an analytic scene: two balls side by side, painted with a 3D checker of random
 // colours and ray-cast exactly into a ring of cameras. Their visual hull holds a phantom bridge in the
 // saddle between them that no silhouette can remove; the colours can.
-#include "tools/gv-hull/visual_hull.h"
+#include "libshared/visual_hull.h"
 #include "tools/gv-photohull/photo_hull.h"
 
 #include "libshared/error.h"
@@ -93,11 +93,9 @@ const Scene& scene() {
       s.images.push_back(image);
       s.masks.push_back(mask);
     }
-    gv::Rig rig;
-    rig.cameras = s.cameras;
     gv::HullOptions options;
     options.voxel = 0.02;
-    s.hull = gv::visual_hull(rig, s.masks, options);
+    s.hull = gv::visual_hull(s.cameras, s.masks, options);
     return s;
   }();
   return s;

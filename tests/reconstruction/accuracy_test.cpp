@@ -7,7 +7,7 @@
 #include "formats/mesh.h"
 #include "libshared/mesh_arrays.h"
 #include "libshared/point_mesh_distance.h"
-#include "tools/gv-hull/visual_hull.h"
+#include "libshared/visual_hull.h"
 #include "tools/gv-mc/marching_cubes.h"
 #include "tools/gv-mc/surface.h"
 #include "tools/gv-photohull/photo_hull.h"
@@ -53,7 +53,7 @@ TEST(Reconstruction, HullOfTrueMasksWithinEightMillimetres) {
   // The true masks sit under truth/walk/mask/, which the capture reads as the masks of motion "truth/walk".
   const gv::Capture capture(dir / "cap");
   const std::vector<cv::Mat> masks = capture.masks("truth/walk", 0);
-  const gv::VoxelGrid hull = gv::visual_hull(capture.rig(), masks, gv::HullOptions{});
+  const gv::VoxelGrid hull = gv::visual_hull(capture.rig().cameras, masks, gv::HullOptions{});
   const gv::MeshArrays mesh = gv::mesh_arrays(gv::make_surface(gv::marching_cubes(hull, 0.5f), gv::SurfaceOptions{}));
   const gv::MeshArrays truth = gv::mesh_arrays(gv::read_mesh((dir / "cap/truth/walk/0000.ply").string()));
   fs::remove_all(dir);
@@ -84,7 +84,7 @@ TEST(Reconstruction, PhotoHullCarvesTheIdlePhantomsAndNotTheBody) {
   const gv::Capture capture(dir / "cap");
   const auto& cameras = capture.rig().cameras;
   const std::vector<cv::Mat> images = capture.images("idle", 0), masks = capture.masks("truth/idle", 0);
-  const gv::VoxelGrid hull = gv::visual_hull(capture.rig(), masks, gv::HullOptions{});
+  const gv::VoxelGrid hull = gv::visual_hull(capture.rig().cameras, masks, gv::HullOptions{});
   const gv::PhotoHull photo = gv::photo_hull(cameras, images, masks, hull, gv::PhotoHullOptions{});
   auto mesh_of = [](const gv::VoxelGrid& grid) {
     return gv::mesh_arrays(gv::make_surface(gv::marching_cubes(grid, 0.5f), gv::SurfaceOptions{}));

@@ -7,7 +7,7 @@
 // 11.59 flat; temple 0.825, 17.55 dB against 15.76).
 #include "formats/capture.h"
 #include "libshared/surface_view.h"
-#include "tools/gv-hull/visual_hull.h"
+#include "libshared/visual_hull.h"
 #include "tools/gv-import/import.h"
 #include "tools/gv-key/key.h"
 #include "tools/gv-mc/marching_cubes.h"
@@ -79,7 +79,7 @@ TEST(RealReconstruction, TsinghuaColouredMeshMatchesLeftOutCameras) {
   const std::vector<cv::Mat> images = capture.images("static", 0), masks = capture.masks("static", 0);
   gv::HullOptions hull;
   hull.voxel = 0.1; // 1 cm (the set's units are decimetres), as gv-hull --voxel 0.01 gives
-  const gv::Mesh mesh = mesh_of(gv::visual_hull(capture.rig(), masks, hull));
+  const gv::Mesh mesh = mesh_of(gv::visual_hull(capture.rig().cameras, masks, hull));
   fs::remove_all(dir);
 
   const Judged j = judge(capture, mesh, images, masks, {0, 7, 14});
@@ -107,7 +107,7 @@ TEST(RealReconstruction, TempleColouredMeshMatchesLeftOutCameras) {
   hull.voxel = 0.001;
   hull.box = Eigen::AlignedBox3d(Eigen::Vector3d(-0.0756, 0.0197, -0.0144), // the README's tight box
                                 Eigen::Vector3d(0.0309, 0.1839, 0.0647));  // grown by 2 mm
-  const gv::Mesh mesh = mesh_of(gv::visual_hull(capture.rig(), masks, hull));
+  const gv::Mesh mesh = mesh_of(gv::visual_hull(capture.rig().cameras, masks, hull));
 
   const Judged j = judge(capture, mesh, images, masks, {0, 5, 10});
   std::printf("temple, cameras 0, 5, 10 left out: IoU %.4f, PSNR %.2f dB (one flat colour: %.2f dB)\n", j.iou,

@@ -4,7 +4,7 @@
 #include "libshared/cli.h"
 #include "libshared/error.h"
 #include "libshared/stats.h"
-#include "tools/gv-hull/visual_hull.h"
+#include "libshared/visual_hull.h"
 
 #include <sstream>
 
@@ -52,7 +52,7 @@ int run(const Options& o) {
   {
     gv::Timer timer("hull");
     try {
-      hull = gv::visual_hull(rig, masks, options);
+      hull = gv::visual_hull(rig.cameras, masks, options);
     } catch (const gv::Error& e) {
       if (!e.file().empty()) throw;
       throw gv::Error(capture.mask_path(o.motion, 0, o.frame).parent_path().parent_path().string(), e.reason());

@@ -1,16 +1,20 @@
 #include "tools/gv-import/import.h"
 
+#include "formats/calibration.h"
 #include "formats/capture.h"
 #include "formats/png.h"
 #include "formats/rig.h"
 #include "libshared/context.h"
 #include "libshared/error.h"
+#include "libshared/visual_hull.h"
 
 #include <opencv2/imgproc.hpp>
 
 #include <unistd.h>
 
 #include <algorithm>
+#include <cmath>
+#include <limits>
 #include <map>
 #include <regex>
 
@@ -120,13 +124,71 @@ void link(const fs::path& target, const fs::path& link_path) {
 }
 
 // The Tsinghua silhouettes are RGB with R = G = B; the tree's masks are 8-bit grey.
-void write_grey_mask(const fs::path& from, const fs::path& to, const Camera& camera) {
-  const cv::Mat image = read_png(from, PngChannels::grey);
+cv::Mat read_grey_mask(const fs::path& from, const Camera& camera) {
+  cv::Mat image = read_png(from, PngChannels::grey);
   if (image.cols != camera.width || image.rows != camera.height)
     throw Error(from.string(), "silhouette is " + std::to_string(image.cols) + "×" + std::to_string(image.rows) +
                                    ", camera " + camera.name + " is " + std::to_string(camera.width) + "×" +
                                    std::to_string(camera.height));
-  if (!write_png(to, image)) throw Error(to.string(), "cannot write");
+  return image;
+}
+
+void write_grey_mask(const fs::path& from, const fs::path& to, const Camera& camera) {
+  if (!write_png(to, read_grey_mask(from, camera))) throw Error(to.string(), "cannot write");
+}
+
+// A calibration states no image size: each camera's is that of its first image, else of its first mask;
+// the reader's (the data set's usual size) where that file does not begin as a PNG.
+void sizes_from_frames(Rig& rig, const std::vector<Frames>& frames, const fs::path& calibration) {
+  for (size_t i = 0; i < rig.cameras.size(); ++i) {
+    const fs::path& first = frames[i].images.empty() ? frames[i].masks[0] : frames[i].images[0];
+    if (const std::optional<cv::Size> size = png_size(first)) {
+      rig.cameras[i].width = size->width;
+      rig.cameras[i].height = size->height;
+    }
+  }
+  check_rig(rig, calibration.string());
+}
+
+// The lowest point, along up, of the visual hull of one frame's masks, less half a cell: the hull sampled
+// at the centres of a grid aligned with up (96 cells along it, 48 across, each 1/48 of the cameras' mean
+// distance from their centre) around the cameras' centre. NaN when no sample is in the hull.
+double hull_floor(const Rig& rig, const std::vector<cv::Mat>& masks) {
+  Eigen::Vector3d centre = Eigen::Vector3d::Zero();
+  for (const Camera& c : rig.cameras) centre += c.centre() / double(rig.cameras.size());
+  double radius = 0;
+  for (const Camera& c : rig.cameras) radius += (c.centre() - centre).norm() / double(rig.cameras.size());
+  const Eigen::Vector3d e1 = rig.up.unitOrthogonal(), e2 = rig.up.cross(e1);
+  const int n = 48;
+  const double step = radius / n;
+  std::vector<Eigen::Vector3d> points;
+  for (int k = -n; k < n; ++k)
+    for (int i = -n / 2; i < n / 2; ++i)
+      for (int j = -n / 2; j < n / 2; ++j)
+        points.push_back(centre + step * ((i + 0.5) * e1 + (j + 0.5) * e2 + (k + 0.5) * rig.up));
+  // Every camera votes, and a sample outside an image is carved: the dome's cameras all see the person.
+  const std::vector<unsigned char> inside = in_visual_hull(rig.cameras, masks, points, 0, true);
+  double lowest = std::numeric_limits<double>::infinity();
+  for (size_t p = 0; p < points.size(); ++p)
+    if (inside[p]) lowest = std::min(lowest, rig.up.dot(points[p]) - 0.5 * step);
+  return std::isfinite(lowest) ? lowest : std::numeric_limits<double>::quiet_NaN();
+}
+
+// The Tsinghua calibration puts the floor at the feet its README gives; where every camera has
+// silhouettes, the floor is the lowest point of the first frame's visual hull, where the person stands.
+void floor_from_silhouettes(Rig& rig, const std::vector<Frames>& frames) {
+  if (rig.cameras.size() < 2) return; // one view says nothing about depth
+  std::vector<cv::Mat> masks;
+  for (size_t i = 0; i < rig.cameras.size(); ++i) {
+    if (frames[i].masks.empty()) return;
+    masks.push_back(read_grey_mask(frames[i].masks[0], rig.cameras[i]));
+  }
+  const double floor = hull_floor(rig, masks);
+  if (!std::isfinite(floor)) return;
+  rig.floor = floor;
+  // The reader's comment says where its floor is on its last line.
+  rig.comment = rig.comment.substr(0, rig.comment.rfind(";\n")) +
+                ";\nthe floor is the lowest point of a coarse visual hull of the first frame's silhouettes";
 }
 
 void check_motion_name(const std::string& motion) {
@@ -211,6 +273,8 @@ int import_dataset(const ImportOptions& o) {
   const fs::path dir = fs::canonical(o.dataset);
   const std::vector<Frames> frames = find_frames(set, dir, rig);
   const int count = check_frames(frames, rig, o.dataset);
+  sizes_from_frames(rig, frames, set.calibration);
+  if (set.layout == DatasetLayout::tsinghua) floor_from_silhouettes(rig, frames);
 
   const fs::path capture = fs::absolute(o.capture).lexically_normal();
   const fs::path name = capture.filename().empty() ? capture.parent_path().filename() : capture.filename();

@@ -1,4 +1,4 @@
-#include "tools/gv-hull/visual_hull.h"
+#include "libshared/visual_hull.h"
 
 #include "libshared/error.h"
 #include "libshared/memory_check.h"
@@ -228,8 +228,9 @@ void summed_area(View& v) {
   }
 }
 
-Carver make_carver(const Rig& rig, const std::vector<cv::Mat>& masks, int min_views, bool outside_rejects) {
-  const int n = static_cast<int>(rig.cameras.size());
+Carver make_carver(const std::vector<Camera>& cameras, const std::vector<cv::Mat>& masks, int min_views,
+                   bool outside_rejects) {
+  const int n = static_cast<int>(cameras.size());
   if (static_cast<int>(masks.size()) != n)
     throw Error("", std::to_string(masks.size()) + " masks for " + std::to_string(n) + " cameras");
   int k = min_views == 0 ? n : min_views;
@@ -239,7 +240,7 @@ Carver make_carver(const Rig& rig, const std::vector<cv::Mat>& masks, int min_vi
   carver.max_rejects = n - k;
   carver.outside_rejects = outside_rejects;
   for (int i = 0; i < n; ++i) {
-    const Camera& c = rig.cameras[i];
+    const Camera& c = cameras[i];
     if (masks[i].cols != c.width || masks[i].rows != c.height)
       throw Error("", "camera " + c.name + ": mask is " + std::to_string(masks[i].cols) + "x" +
                           std::to_string(masks[i].rows) + ", the camera " + std::to_string(c.width) +
@@ -367,9 +368,9 @@ Eigen::AlignedBox3d kept_bounds(const Carver& carver, const Eigen::AlignedBox3d&
   return box;
 }
 
-Eigen::AlignedBox3d silhouette_box(const Rig& rig, const Carver& carver) {
+Eigen::AlignedBox3d silhouette_box(const std::vector<Camera>& cameras, const Carver& carver) {
   Eigen::AlignedBox3d centres;
-  for (const Camera& c : rig.cameras) centres.extend(c.centre());
+  for (const Camera& c : cameras) centres.extend(c.centre());
   double side = 2 * centres.sizes().maxCoeff();
   if (!(side > 0)) throw Error("", "the cameras are all at one point");
   Eigen::AlignedBox3d cube(centres.center() - Eigen::Vector3d::Constant(side / 2),
@@ -381,20 +382,36 @@ Eigen::AlignedBox3d silhouette_box(const Rig& rig, const Carver& carver) {
 
 } // namespace
 
-Eigen::AlignedBox3d silhouette_box(const Rig& rig, const std::vector<cv::Mat>& masks, int min_views,
-                                   bool outside_rejects) {
-  return silhouette_box(rig, make_carver(rig, masks, min_views, outside_rejects));
+Eigen::AlignedBox3d silhouette_box(const std::vector<Camera>& cameras, const std::vector<cv::Mat>& masks,
+                                   int min_views, bool outside_rejects) {
+  return silhouette_box(cameras, make_carver(cameras, masks, min_views, outside_rejects));
 }
 
-VoxelGrid visual_hull(const Rig& rig, const std::vector<cv::Mat>& masks, const HullOptions& options) {
+VoxelGrid visual_hull(const std::vector<Camera>& cameras, const std::vector<cv::Mat>& masks,
+                      const HullOptions& options) {
   if (!(options.voxel > 0)) throw UsageError("--voxel must be positive");
   if (options.subsamples < 1 || options.subsamples > 8) throw UsageError("--subsamples must be 1..8");
-  Carver carver = make_carver(rig, masks, options.min_views, options.outside_rejects);
-  Eigen::AlignedBox3d box = options.box.isEmpty() ? silhouette_box(rig, carver) : options.box;
+  Carver carver = make_carver(cameras, masks, options.min_views, options.outside_rejects);
+  Eigen::AlignedBox3d box = options.box.isEmpty() ? silhouette_box(cameras, carver) : options.box;
   if (box.isEmpty()) throw Error("", "the silhouette cones do not intersect: the hull is empty");
   VoxelGrid grid = carve(carver, box, options.voxel, options.subsamples);
   if (grid.occupied() == 0) throw Error("", "the hull is empty");
   return grid;
+}
+
+std::vector<unsigned char> in_visual_hull(const std::vector<Camera>& cameras, const std::vector<cv::Mat>& masks,
+                                          const std::vector<Eigen::Vector3d>& points, int min_views,
+                                          bool outside_rejects) {
+  const Carver carver = make_carver(cameras, masks, min_views, outside_rejects);
+  std::vector<unsigned char> inside(points.size());
+  constexpr std::size_t chunk = 4096;
+  // Each chunk writes its own flags, so the result does not depend on the thread count.
+  parallel_for((points.size() + chunk - 1) / chunk, [&](std::size_t c) {
+    Walk walk(carver.views.size());
+    for (std::size_t i = c * chunk; i < std::min(points.size(), (c + 1) * chunk); ++i)
+      inside[i] = carver.keep_point(points[i], walk.order, walk.root());
+  });
+  return inside;
 }
 
 } // namespace gv

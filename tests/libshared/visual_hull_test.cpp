@@ -1,4 +1,4 @@
-#include "tools/gv-hull/visual_hull.h"
+#include "libshared/visual_hull.h"
 
 #include "libshared/error.h"
 
@@ -10,8 +10,8 @@
 namespace {
 
 // A ring of cameras at two heights looking at the centre of a 2 m tall volume, z up.
-gv::Rig ring_rig(int n, int width, int height) {
-  gv::Rig rig;
+std::vector<gv::Camera> ring_cameras(int n, int width, int height) {
+  std::vector<gv::Camera> cameras;
   for (int i = 0; i < n; ++i) {
     gv::Camera c;
     c.name = "cam" + std::to_string(i);
@@ -25,9 +25,9 @@ gv::Rig ring_rig(int n, int width, int height) {
     Eigen::Vector3d y = z.cross(x);
     c.R.row(0) = x, c.R.row(1) = y, c.R.row(2) = z;
     c.t = -c.R * centre;
-    rig.cameras.push_back(c);
+    cameras.push_back(c);
   }
-  return rig;
+  return cameras;
 }
 
 // Exact silhouettes of spheres: a pixel is person when its ray meets one.
@@ -64,13 +64,13 @@ Eigen::Vector3d voxel_centre(const gv::VoxelGrid& g, long i) {
 } // namespace
 
 TEST(VisualHull, KeepsEveryTrueVoxelAndLittleElse) {
-  gv::Rig rig = ring_rig(10, 160, 120);
+  std::vector<gv::Camera> cameras = ring_cameras(10, 160, 120);
   std::vector<Ball> balls = {{{0, 0, 1.2}, 0.3}, {{0.45, 0, 0.6}, 0.08}}; // a body and a thin limb
   std::vector<cv::Mat> masks;
-  for (const gv::Camera& c : rig.cameras) masks.push_back(silhouette(c, balls));
+  for (const gv::Camera& c : cameras) masks.push_back(silhouette(c, balls));
   gv::HullOptions options;
   options.voxel = 0.02;
-  gv::VoxelGrid hull = gv::visual_hull(rig, masks, options);
+  gv::VoxelGrid hull = gv::visual_hull(cameras, masks, options);
 
   long truth = 0, kept = 0, both = 0, lost = 0;
   for (long i = 0; i < static_cast<long>(hull.value.size()); ++i) {
@@ -93,11 +93,11 @@ TEST(VisualHull, KeepsEveryTrueVoxelAndLittleElse) {
 }
 
 TEST(VisualHull, AutomaticBoxHoldsTheObject) {
-  gv::Rig rig = ring_rig(8, 120, 90);
+  std::vector<gv::Camera> cameras = ring_cameras(8, 120, 90);
   std::vector<Ball> balls = {{{0.3, -0.2, 0.9}, 0.25}};
   std::vector<cv::Mat> masks;
-  for (const gv::Camera& c : rig.cameras) masks.push_back(silhouette(c, balls));
-  Eigen::AlignedBox3d box = gv::silhouette_box(rig, masks, 0, true);
+  for (const gv::Camera& c : cameras) masks.push_back(silhouette(c, balls));
+  Eigen::AlignedBox3d box = gv::silhouette_box(cameras, masks, 0, true);
   ASSERT_FALSE(box.isEmpty());
   EXPECT_TRUE(box.contains(Eigen::AlignedBox3d(balls[0].centre - Eigen::Vector3d::Constant(0.25),
                                                balls[0].centre + Eigen::Vector3d::Constant(0.25))));
@@ -105,37 +105,37 @@ TEST(VisualHull, AutomaticBoxHoldsTheObject) {
 }
 
 TEST(VisualHull, MinViewsKeepsALimbThatOneBadMaskCuts) {
-  gv::Rig rig = ring_rig(10, 160, 120);
+  std::vector<gv::Camera> cameras = ring_cameras(10, 160, 120);
   std::vector<Ball> balls = {{{0, 0, 1.2}, 0.3}};
   std::vector<cv::Mat> masks;
-  for (const gv::Camera& c : rig.cameras) masks.push_back(silhouette(c, balls));
+  for (const gv::Camera& c : cameras) masks.push_back(silhouette(c, balls));
   masks[3].setTo(0); // one camera lost the person
   gv::HullOptions options;
   options.voxel = 0.04;
   options.box = Eigen::AlignedBox3d(Eigen::Vector3d(-0.5, -0.5, 0.7), Eigen::Vector3d(0.5, 0.5, 1.7));
-  EXPECT_THROW(gv::visual_hull(rig, masks, options), gv::Error); // every view must agree: empty
+  EXPECT_THROW(gv::visual_hull(cameras, masks, options), gv::Error); // every view must agree: empty
   options.min_views = 9;
-  gv::VoxelGrid hull = gv::visual_hull(rig, masks, options);
+  gv::VoxelGrid hull = gv::visual_hull(cameras, masks, options);
   EXPECT_GT(hull.occupied(), 0.8 * 4.0 / 3 * M_PI * std::pow(0.3 / 0.04, 3));
 }
 
 TEST(VisualHull, SameResultWhateverTheThreads) {
-  gv::Rig rig = ring_rig(6, 100, 80);
+  std::vector<gv::Camera> cameras = ring_cameras(6, 100, 80);
   std::vector<Ball> balls = {{{0, 0, 1.0}, 0.3}};
   std::vector<cv::Mat> masks;
-  for (const gv::Camera& c : rig.cameras) masks.push_back(silhouette(c, balls));
+  for (const gv::Camera& c : cameras) masks.push_back(silhouette(c, balls));
   gv::HullOptions options;
   options.voxel = 0.03;
-  gv::VoxelGrid a = gv::visual_hull(rig, masks, options);
-  gv::VoxelGrid b = gv::visual_hull(rig, masks, options);
+  gv::VoxelGrid a = gv::visual_hull(cameras, masks, options);
+  gv::VoxelGrid b = gv::visual_hull(cameras, masks, options);
   EXPECT_EQ(a.value, b.value);
 }
 
 TEST(VisualHull, WrongMaskSizeIsAnError) {
-  gv::Rig rig = ring_rig(4, 100, 80);
+  std::vector<gv::Camera> cameras = ring_cameras(4, 100, 80);
   std::vector<cv::Mat> masks(4, cv::Mat(80, 100, CV_8U, cv::Scalar(255)));
   masks[2] = cv::Mat(10, 10, CV_8U, cv::Scalar(255));
-  EXPECT_THROW(gv::visual_hull(rig, masks, {}), gv::Error);
+  EXPECT_THROW(gv::visual_hull(cameras, masks, {}), gv::Error);
   masks.pop_back();
-  EXPECT_THROW(gv::visual_hull(rig, masks, {}), gv::Error);
+  EXPECT_THROW(gv::visual_hull(cameras, masks, {}), gv::Error);
 }
