@@ -12,9 +12,9 @@
 #include "tools/gv-play/recorder.h"
 #include "tools/gv-play/renderer.h"
 #include "tools/gv-play/view.h"
+#include "tools/gv-play/window.h"
 
 #include <epoxy/gl.h>
-#include <GLFW/glfw3.h>
 #include <opencv2/imgproc.hpp>
 
 #include <sys/resource.h>
@@ -34,10 +34,6 @@ namespace gv {
 namespace {
 
 constexpr double pi = std::numbers::pi;
-constexpr double turn_rate = pi / 2; // radians per second while an arrow key is held
-
-std::string glfw_message;
-void on_glfw_error(int, const char* message) { glfw_message = message; }
 
 struct CameraChoice {
   Rig rig;
@@ -104,83 +100,6 @@ private:
   std::ostringstream text_;
 };
 
-// The clip a key asks for: 1 idle, 2 walk, 3 jog, k kick when the graph has them, else digit i the i-th.
-std::string clip_for_key(int key, const MotionGraph& graph) {
-  static const std::pair<int, const char*> named[] = {
-      {GLFW_KEY_1, "idle"}, {GLFW_KEY_2, "walk"}, {GLFW_KEY_3, "jog"}, {GLFW_KEY_K, "kick"}};
-  for (const auto& [k, name] : named)
-    if (k == key && graph.clip(name)) return name;
-  if (key >= GLFW_KEY_1 && key <= GLFW_KEY_9) {
-    std::size_t i = static_cast<std::size_t>(key - GLFW_KEY_1);
-    if (i < graph.clips.size()) return graph.clips[i].name;
-  }
-  return "";
-}
-
-struct Input {
-  Orbit orbit;
-  bool follow = true, paused = false, quit = false;
-  int camera = -1; // −1: the free orbit, else the rig's camera
-  int step = 0;    // single video: frames to step while paused
-  double speed = 1;
-  std::vector<std::string> requests;
-  bool dragging = false, panning = false;
-  double mouse_x = 0, mouse_y = 0;
-  const MotionGraph* graph = nullptr;
-  int rig_cameras = 0;
-};
-
-void on_key(GLFWwindow* window, int key, int, int action, int) {
-  if (action != GLFW_PRESS && action != GLFW_REPEAT) return;
-  auto& in = *static_cast<Input*>(glfwGetWindowUserPointer(window));
-  switch (key) {
-  case GLFW_KEY_ESCAPE:
-  case GLFW_KEY_Q: in.quit = true; return;
-  case GLFW_KEY_F: in.follow = !in.follow; return;
-  case GLFW_KEY_C: in.camera = in.rig_cameras == 0 ? -1 : (in.camera + 2) % (in.rig_cameras + 1) - 1; return;
-  case GLFW_KEY_SPACE: in.paused = !in.paused; return;
-  case GLFW_KEY_PERIOD: ++in.step; return;
-  case GLFW_KEY_COMMA: --in.step; return;
-  case GLFW_KEY_EQUAL:
-  case GLFW_KEY_KP_ADD: in.speed = std::min(in.speed * 2, 16.0); return;
-  case GLFW_KEY_MINUS:
-  case GLFW_KEY_KP_SUBTRACT: in.speed = std::max(in.speed / 2, 1.0 / 16); return;
-  default: break;
-  }
-  std::string clip = clip_for_key(key, *in.graph);
-  if (!clip.empty()) in.requests.push_back(clip);
-}
-
-void on_mouse_button(GLFWwindow* window, int button, int action, int) {
-  auto& in = *static_cast<Input*>(glfwGetWindowUserPointer(window));
-  glfwGetCursorPos(window, &in.mouse_x, &in.mouse_y);
-  if (button == GLFW_MOUSE_BUTTON_LEFT) in.dragging = action == GLFW_PRESS;
-  if (button == GLFW_MOUSE_BUTTON_RIGHT || button == GLFW_MOUSE_BUTTON_MIDDLE) in.panning = action == GLFW_PRESS;
-}
-
-void on_cursor(GLFWwindow* window, double x, double y) {
-  auto& in = *static_cast<Input*>(glfwGetWindowUserPointer(window));
-  double dx = x - in.mouse_x, dy = y - in.mouse_y;
-  in.mouse_x = x;
-  in.mouse_y = y;
-  if (in.dragging) {
-    in.orbit.azimuth -= 0.008 * dx;
-    in.orbit.elevation = std::clamp(in.orbit.elevation + 0.008 * dy, -0.2, 1.5);
-    in.camera = -1;
-  } else if (in.panning) {
-    double scale = 0.0015 * in.orbit.distance;
-    Eigen::Vector3d right(-std::sin(in.orbit.azimuth), std::cos(in.orbit.azimuth), 0);
-    in.orbit.target += scale * (-dx * right + dy * Eigen::Vector3d::UnitZ());
-    in.follow = false;
-    in.camera = -1;
-  }
-}
-
-void on_scroll(GLFWwindow* window, double, double dy) {
-  auto& in = *static_cast<Input*>(glfwGetWindowUserPointer(window));
-  in.orbit.distance = std::clamp(in.orbit.distance * std::pow(0.9, dy), 0.5, 50.0);
-}
-
 // Seconds of CPU time this process has used, every thread (llvmpipe's rasteriser threads too): on a
 // loaded machine a steadier measure of the work per frame than the wall clock.
 double cpu_seconds() {
@@ -202,62 +121,74 @@ void bring_into_world(PlayContent& content, const Eigen::Isometry3d& world) {
   }
 }
 
-struct Window {
-  GLFWwindow* handle = nullptr;
-  ~Window() {
-    if (handle) glfwDestroyWindow(handle);
-    glfwTerminate();
-  }
+// What play() settles before a window opens: the options read and checked against the content.
+struct Session {
+  std::optional<CameraChoice> camera;
+  std::optional<Rig> rig;
+  PlayContent content;
+  double load_seconds = 0;
+  Eigen::Isometry3d world = Eigen::Isometry3d::Identity(); // the rig's frame → the player's z-up world
+  std::vector<ScriptEvent> script;
+  std::vector<int> levels; // the sizes of the levels of detail
+  int fixed_lod = -1;      // −1: --lod auto
+  int width = 0, height = 0;
+  bool headless = false;
+  int frames = 0;          // headless: how many to render
+  bool numbered_screenshots = false;
 };
 
-} // namespace
+// --lod: auto (−1) or one of the content's levels.
+int parse_lod(const std::string& lod, const std::vector<int>& levels, int size) {
+  if (lod == "auto") return -1;
+  int level = -1;
+  std::size_t used = 0;
+  try {
+    level = std::stoi(lod, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used != lod.size() || level < 0 || level >= static_cast<int>(levels.size()))
+    throw UsageError("--lod " + lod + ": expected auto or a level 0 to " + std::to_string(levels.size() - 1) +
+                     " (these clips are " + std::to_string(size) + "²)");
+  return level;
+}
 
-int play(const PlayOptions& o) {
-  std::optional<CameraChoice> camera;
-  if (!o.camera.empty()) camera = parse_camera(o.camera);
-  std::optional<Rig> rig;
-  if (!o.rig.empty()) rig = read_rig(o.rig);
-  else if (camera) rig = camera->rig;
-  bool numbered_screenshots = !o.screenshot.empty() && check_screenshot_pattern(o.screenshot);
+Session prepare(const PlayOptions& o) {
+  Session s;
+  if (!o.camera.empty()) s.camera = parse_camera(o.camera);
+  if (!o.rig.empty()) s.rig = read_rig(o.rig);
+  else if (s.camera) s.rig = s.camera->rig;
+  s.numbered_screenshots = !o.screenshot.empty() && check_screenshot_pattern(o.screenshot);
 
   auto load_start = std::chrono::steady_clock::now();
-  PlayContent content = load_content(o.input);
-  double load_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - load_start).count();
-  stats()["seconds"]["load"] = load_seconds;
+  s.content = load_content(o.input);
+  s.load_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - load_start).count();
+  stats()["seconds"]["load"] = s.load_seconds;
   // The rig says which way is up and where the floor is (DESIGN.md §3); without one, gv's own z up.
-  Eigen::Isometry3d world = rig ? world_from_rig(rig->up, rig->floor) : Eigen::Isometry3d::Identity();
-  bring_into_world(content, world);
-  std::vector<ScriptEvent> script = parse_script(o.script, content.graph);
+  if (s.rig) s.world = world_from_rig(s.rig->up, s.rig->floor);
+  bring_into_world(s.content, s.world);
+  s.script = parse_script(o.script, s.content.graph);
+  s.levels = lod_levels(s.content.size);
+  s.fixed_lod = parse_lod(o.lod, s.levels, s.content.size);
 
-  std::vector<int> levels = lod_levels(content.size);
-  int fixed_lod = -1;
-  if (o.lod != "auto") {
-    std::size_t used = 0;
-    try {
-      fixed_lod = std::stoi(o.lod, &used);
-    } catch (const std::exception&) {
-      used = 0;
-    }
-    if (used != o.lod.size() || fixed_lod < 0 || fixed_lod >= static_cast<int>(levels.size()))
-      throw UsageError("--lod " + o.lod + ": expected auto or a level 0 to " + std::to_string(levels.size() - 1) +
-                       " (these clips are " + std::to_string(content.size) + "²)");
+  s.width = s.camera ? s.camera->rig.cameras[s.camera->index].width : o.width;
+  s.height = s.camera ? s.camera->rig.cameras[s.camera->index].height : o.height;
+  s.headless = o.frames > 0 || o.bench > 0 || !o.record.empty() || !o.screenshot.empty() || o.dry_run;
+  s.frames = o.bench > 0 ? o.bench : o.frames;
+  if (s.headless && s.frames == 0) {
+    GraphPlayback start(s.content.graph);
+    s.frames = std::max(s.script.empty() ? 0 : s.script.back().frame + 1, start.current().frames);
   }
+  return s;
+}
 
-  int width = camera ? camera->rig.cameras[camera->index].width : o.width;
-  int height = camera ? camera->rig.cameras[camera->index].height : o.height;
-  bool headless = o.frames > 0 || o.bench > 0 || !o.record.empty() || !o.screenshot.empty() || o.dry_run;
-  int frames = o.bench > 0 ? o.bench : o.frames;
-  if (headless && frames == 0) {
-    GraphPlayback start(content.graph);
-    frames = std::max(script.empty() ? 0 : script.back().frame + 1, start.current().frames);
-  }
-
-  GraphPlayback playback(content.graph);
-  Trace trace(o.trace);
-  std::size_t next_event = 0;
-  auto apply_script = [&](int index) {
-    for (; next_event < script.size() && script[next_event].frame == index; ++next_event) {
-      const ScriptEvent& e = script[next_event];
+// The script's events, applied to the playback as their frames come.
+class Script {
+public:
+  explicit Script(const std::vector<ScriptEvent>& events) : events_(events) {}
+  void apply(int index, GraphPlayback& playback) {
+    for (; next_ < events_.size() && events_[next_].frame == index; ++next_) {
+      const ScriptEvent& e = events_[next_];
       if (!e.clip.empty()) {
         if (!playback.request(e.clip))
           warn("frame " + std::to_string(index) + ": no route from " + playback.current().name + " to " + e.clip);
@@ -265,167 +196,209 @@ int play(const PlayOptions& o) {
         playback.turn(e.turn_degrees * pi / 180);
       }
     }
-  };
-
-  if (o.dry_run) {
-    for (int i = 0; i < frames; ++i) {
-      apply_script(i);
-      trace.add(i, playback);
-      playback.step();
-    }
-    trace.finish();
-    return 0;
   }
 
-  glfwSetErrorCallback(on_glfw_error);
-  Window window;
-  if (!glfwInit()) throw Error("", "no display for OpenGL (" + glfw_message + ")");
-  glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
-  glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
-  glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
-  glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GLFW_TRUE);
-  glfwWindowHint(GLFW_VISIBLE, headless ? GLFW_FALSE : GLFW_TRUE);
-  glfwWindowHint(GLFW_RESIZABLE, GLFW_FALSE);
-  window.handle = glfwCreateWindow(width, height, ("gv-play " + o.input).c_str(), nullptr, nullptr);
-  if (!window.handle) throw Error("", "no OpenGL 3.3 core context (" + glfw_message + ")");
-  glfwMakeContextCurrent(window.handle);
-  if (epoxy_gl_version() < 33) throw Error("", "no OpenGL 3.3 core context");
-  glfwSwapInterval(o.bench > 0 || headless ? 0 : 1);
+private:
+  const std::vector<ScriptEvent>& events_;
+  std::size_t next_ = 0;
+};
 
-  auto upload_start = std::chrono::steady_clock::now();
-  Renderer renderer(content, width, height);
-  glFinish();
-  double upload_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - upload_start).count();
-  stats()["seconds"]["upload"] = upload_seconds;
-  stats()["texture_bytes"] = renderer.texture_bytes();
+// --dry-run: the control alone, frame by frame into the trace.
+void dry_run(const Session& s, GraphPlayback& playback, Script& script, Trace& trace) {
+  for (int i = 0; i < s.frames; ++i) {
+    script.apply(i, playback);
+    trace.add(i, playback);
+    playback.step();
+  }
+  trace.finish();
+}
 
+// The input's state at the start: the orbit around the character, the c key's cameras.
+Input start_input(const Session& s, const PlayOptions& o, const GraphPlayback& playback) {
   Input input;
-  input.graph = &content.graph;
+  input.graph = &s.content.graph;
   input.speed = o.speed;
-  input.rig_cameras = rig ? static_cast<int>(rig->cameras.size()) : 0;
+  input.rig_cameras = s.rig ? static_cast<int>(s.rig->cameras.size()) : 0;
   // With both --rig and --camera, the c key cycles through --rig's cameras, starting at the named one.
-  input.camera = !camera ? -1 : o.rig.empty() ? camera->index
-                                              : rig->index(camera->rig.cameras[camera->index].name, o.rig);
-  input.follow = !content.single_video;
-  const Eigen::AlignedBox3d& bounds = content.segments[playback.segment()].bounds;
+  input.camera = !s.camera ? -1
+                 : o.rig.empty() ? s.camera->index
+                                 : s.rig->index(s.camera->rig.cameras[s.camera->index].name, o.rig);
+  input.follow = !s.content.single_video;
+  const Eigen::AlignedBox3d& bounds = s.content.segments[playback.segment()].bounds;
   input.orbit.target = playback.placement() * bounds.center();
   input.orbit.distance = o.distance > 0 ? o.distance : std::max(2.0, 2.2 * bounds.sizes().maxCoeff());
-  glfwSetWindowUserPointer(window.handle, &input);
-  glfwSetKeyCallback(window.handle, on_key);
-  glfwSetMouseButtonCallback(window.handle, on_mouse_button);
-  glfwSetCursorPosCallback(window.handle, on_cursor);
-  glfwSetScrollCallback(window.handle, on_scroll);
+  return input;
+}
 
-  std::optional<Recorder> recorder;
-  if (!o.record.empty()) recorder.emplace(o.record, width, height, content.graph.fps);
+// What the renderer draws for the playback's frame, seen as the input asks; `fps` for the status line.
+Frame compose_frame(const Session& s, const PlayOptions& o, const GraphPlayback& playback, Input& input, double fps) {
+  const MotionClip& clip = playback.current();
+  Eigen::Vector3d centre = playback.placement() * s.content.segments[playback.segment()].bounds.center();
+  if (input.follow) input.orbit.target = centre;
+  ViewMatrices view = input.camera >= 0 ? camera_view(s.rig->cameras[input.camera], 0.05, 200)
+                                        : orbit_view(input.orbit, s.width, s.height, 0.05, 200);
+  if (input.camera >= 0) view.view = view.view * s.world.inverse().matrix();
+  Frame f;
+  f.segment = playback.segment();
+  f.frame = playback.frame();
+  f.placement = playback.placement() * s.world;
+  f.root = playback.root().position;
+  f.view = view.view;
+  f.projection = view.projection;
+  f.floor = o.floor;
+  if (s.fixed_lod >= 0) {
+    f.lod = s.fixed_lod;
+  } else {
+    double depth = std::max(0.05, -(view.view * centre.homogeneous()).z());
+    double pixels = s.content.segments[f.segment].bounds.sizes().z() * view.projection(1, 1) / depth * s.height / 2;
+    f.lod = automatic_lod(s.levels, pixels);
+  }
+  if (o.status) {
+    char line[256];
+    std::snprintf(line, sizeof line, "%s  frame %d/%d  %.1f fps  lod %d%s", clip.name.c_str(), playback.frame(),
+                  clip.frames, fps, s.levels[f.lod], input.paused ? "  paused" : "");
+    f.status = line;
+  }
+  return f;
+}
 
-  double fps = 0, graph_clock = 0;
-  auto last = std::chrono::steady_clock::now(), bench_start = last;
-  double cpu_start = cpu_seconds();
-  std::vector<int> lod_frames(levels.size(), 0);
-  int counted = 0;
-  auto fps_start = last;
-  for (int index = 0; headless ? index < frames : !input.quit && !glfwWindowShouldClose(window.handle); ++index) {
-    if (headless) apply_script(index);
-    for (const auto& r : input.requests)
-      if (!playback.request(r)) warn("no route from " + playback.current().name + " to " + r);
-    input.requests.clear();
+// --record and --screenshot: frame `index` as the renderer drew it.
+void save_frame(const Session& s, const PlayOptions& o, const Renderer& renderer, std::optional<Recorder>& recorder,
+                int index) {
+  if (!recorder && o.screenshot.empty()) return;
+  std::vector<std::uint8_t> rgb = renderer.read_rgb();
+  if (recorder) recorder->add(rgb);
+  if (s.numbered_screenshots) {
+    std::vector<char> name(o.screenshot.size() + 32);
+    std::snprintf(name.data(), name.size(), o.screenshot.c_str(), index);
+    write_png(rgb, s.width, s.height, name.data());
+  } else if (!o.screenshot.empty() && index == s.frames - 1) {
+    write_png(rgb, s.width, s.height, o.screenshot);
+  }
+}
 
-    const MotionClip& clip = playback.current();
-    Eigen::Vector3d centre = playback.placement() * content.segments[playback.segment()].bounds.center();
-    if (input.follow) input.orbit.target = centre;
-    ViewMatrices view = input.camera >= 0 ? camera_view(rig->cameras[input.camera], 0.05, 200)
-                                          : orbit_view(input.orbit, width, height, 0.05, 200);
-    if (input.camera >= 0) view.view = view.view * world.inverse().matrix();
-    Frame f;
-    f.segment = playback.segment();
-    f.frame = playback.frame();
-    f.placement = playback.placement() * world;
-    f.root = playback.root().position;
-    f.view = view.view;
-    f.projection = view.projection;
-    f.floor = o.floor;
-    if (fixed_lod >= 0) {
-      f.lod = fixed_lod;
-    } else {
-      double depth = std::max(0.05, -(view.view * centre.homogeneous()).z());
-      double pixels = content.segments[f.segment].bounds.sizes().z() * view.projection(1, 1) / depth * height / 2;
-      f.lod = automatic_lod(levels, pixels);
-    }
-    ++lod_frames[f.lod];
-    if (o.status) {
-      char line[256];
-      std::snprintf(line, sizeof line, "%s  frame %d/%d  %.1f fps  lod %d%s", clip.name.c_str(), playback.frame(),
-                    clip.frames, fps, levels[f.lod], input.paused ? "  paused" : "");
-      f.status = line;
-    }
-    renderer.draw(f);
-    trace.add(index, playback);
-
-    if (recorder || !o.screenshot.empty()) {
-      std::vector<std::uint8_t> rgb = renderer.read_rgb();
-      if (recorder) recorder->add(rgb);
-      if (numbered_screenshots) {
-        std::vector<char> name(o.screenshot.size() + 32);
-        std::snprintf(name.data(), name.size(), o.screenshot.c_str(), index);
-        write_png(rgb, width, height, name.data());
-      } else if (!o.screenshot.empty() && index == frames - 1) {
-        write_png(rgb, width, height, o.screenshot);
-      }
-    }
-    // A benchmark's frame is shown like one on screen, copied into the (hidden) window and swapped:
-    // the swap also ends the frame's work, which a software renderer otherwise lets pile up unbounded.
-    if (!headless || o.bench > 0) {
-      int fw = 0, fh = 0;
-      glfwGetFramebufferSize(window.handle, &fw, &fh);
-      renderer.present(fw, fh);
-      glfwSwapBuffers(window.handle);
-    }
-    if (!headless) glfwPollEvents();
-
-    auto now = std::chrono::steady_clock::now();
-    ++counted;
-    if (double span = std::chrono::duration<double>(now - fps_start).count(); span >= 0.5) {
-      fps = counted / span;
-      counted = 0;
-      fps_start = now;
-    }
-    // Headless, one graph frame per rendered frame; on screen, the graph's own clock.
+// On screen, how many graph frames the time since the last frame is worth at the graph's frame rate (a
+// single video at its speed), the arrow keys turning the walk meanwhile; headless, one a frame.
+class GraphClock {
+public:
+  int advance(const Session& s, Window& window, GraphPlayback& playback, Input& input,
+              std::chrono::steady_clock::time_point now) {
     int advance = 1;
-    if (!headless) {
-      double dt = std::chrono::duration<double>(now - last).count();
-      double turn = 0;
-      if (glfwGetKey(window.handle, GLFW_KEY_LEFT) == GLFW_PRESS) turn += turn_rate * dt;
-      if (glfwGetKey(window.handle, GLFW_KEY_RIGHT) == GLFW_PRESS) turn -= turn_rate * dt;
-      if (turn != 0) playback.turn(turn);
-      graph_clock += input.paused ? 0 : dt * content.graph.fps * (content.single_video ? input.speed : 1);
-      advance = static_cast<int>(graph_clock);
-      graph_clock -= advance;
-      if (input.paused && content.single_video && input.step != 0) {
+    if (!s.headless) {
+      double dt = std::chrono::duration<double>(now - last_).count();
+      if (double turn = window.turn(dt); turn != 0) playback.turn(turn);
+      clock_ += input.paused ? 0 : dt * s.content.graph.fps * (s.content.single_video ? input.speed : 1);
+      advance = static_cast<int>(clock_);
+      clock_ -= advance;
+      const MotionClip& clip = playback.current();
+      if (input.paused && s.content.single_video && input.step != 0) {
         // Stepping back in a single clip is stepping forward frames − 1 times round its loop.
         advance = ((input.step % clip.frames) + clip.frames) % clip.frames;
         input.step = 0;
       }
     }
-    last = now;
-    for (int i = 0; i < advance; ++i) playback.step();
+    last_ = now;
+    return advance;
+  }
+
+private:
+  std::chrono::steady_clock::time_point last_ = std::chrono::steady_clock::now();
+  double clock_ = 0;
+};
+
+// Frames per second over the last half second or more, for the status line.
+class FrameRate {
+public:
+  double update(std::chrono::steady_clock::time_point now) {
+    ++counted_;
+    if (double span = std::chrono::duration<double>(now - start_).count(); span >= 0.5) {
+      fps_ = counted_ / span;
+      counted_ = 0;
+      start_ = now;
+    }
+    return fps_;
+  }
+  double fps() const { return fps_; }
+
+private:
+  std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
+  int counted_ = 0;
+  double fps_ = 0;
+};
+
+struct BenchFigures {
+  double seconds, cpu, upload_seconds;
+  std::vector<int> lod_frames; // how often each level was drawn
+};
+
+void report_bench(const Session& s, const PlayOptions& o, const Renderer& renderer, const BenchFigures& b) {
+  stats()["bench"] = {{"frames", o.bench}, {"seconds", b.seconds}, {"fps", o.bench / b.seconds},
+                      {"cpu_seconds", b.cpu}, {"width", s.width}, {"height", s.height}, {"size", s.content.size}};
+  std::printf("frames %d\nseconds %.3f\nfps %.1f\ncpu_ms_per_frame %.2f\nload_seconds %.3f\nupload_seconds %.3f\ntexture_mib %.1f\n",
+              o.bench, b.seconds, o.bench / b.seconds, 1000 * b.cpu / o.bench, s.load_seconds, b.upload_seconds,
+              static_cast<double>(renderer.texture_bytes()) / (1 << 20));
+  // How often each level was drawn: what --lod auto chose at this size.
+  std::printf("lod_frames");
+  for (std::size_t l = 0; l < s.levels.size(); ++l) std::printf(" %d:%d", s.levels[l], b.lod_frames[l]);
+  std::printf("\n");
+}
+
+} // namespace
+
+int play(const PlayOptions& o) {
+  Session s = prepare(o);
+  GraphPlayback playback(s.content.graph);
+  Script script(s.script);
+  Trace trace(o.trace);
+  if (o.dry_run) {
+    dry_run(s, playback, script, trace);
+    return 0;
+  }
+
+  Window window(s.width, s.height, "gv-play " + o.input, !s.headless, !(o.bench > 0 || s.headless));
+  auto upload_start = std::chrono::steady_clock::now();
+  Renderer renderer(s.content, s.width, s.height);
+  glFinish();
+  const double upload_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - upload_start).count();
+  stats()["seconds"]["upload"] = upload_seconds;
+  stats()["texture_bytes"] = renderer.texture_bytes();
+
+  Input input = start_input(s, o, playback);
+  window.listen(input);
+  std::optional<Recorder> recorder;
+  if (!o.record.empty()) recorder.emplace(o.record, s.width, s.height, s.content.graph.fps);
+
+  GraphClock clock;
+  FrameRate rate;
+  const auto bench_start = std::chrono::steady_clock::now();
+  const double cpu_start = cpu_seconds();
+  std::vector<int> lod_frames(s.levels.size(), 0);
+  for (int index = 0; s.headless ? index < s.frames : !input.quit && !window.closing(); ++index) {
+    if (s.headless) script.apply(index, playback);
+    for (const auto& r : input.requests)
+      if (!playback.request(r)) warn("no route from " + playback.current().name + " to " + r);
+    input.requests.clear();
+
+    const Frame f = compose_frame(s, o, playback, input, rate.fps());
+    ++lod_frames[f.lod];
+    renderer.draw(f);
+    trace.add(index, playback);
+    save_frame(s, o, renderer, recorder, index);
+    // A benchmark's frame is shown like one on screen, copied into the (hidden) window and swapped:
+    // the swap also ends the frame's work, which a software renderer otherwise lets pile up unbounded.
+    if (!s.headless || o.bench > 0) window.show(renderer);
+    if (!s.headless) window.poll();
+
+    const auto now = std::chrono::steady_clock::now();
+    rate.update(now);
+    for (int i = clock.advance(s, window, playback, input, now); i > 0; --i) playback.step();
   }
   glFinish();
-  double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - bench_start).count();
-  double cpu = cpu_seconds() - cpu_start;
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - bench_start).count();
+  const double cpu = cpu_seconds() - cpu_start;
   if (recorder) recorder->finish();
   trace.finish();
-  if (o.bench > 0) {
-    stats()["bench"] = {{"frames", o.bench}, {"seconds", seconds}, {"fps", o.bench / seconds}, {"cpu_seconds", cpu},
-                        {"width", width}, {"height", height}, {"size", content.size}};
-    std::printf("frames %d\nseconds %.3f\nfps %.1f\ncpu_ms_per_frame %.2f\nload_seconds %.3f\nupload_seconds %.3f\ntexture_mib %.1f\n",
-                o.bench, seconds, o.bench / seconds, 1000 * cpu / o.bench, load_seconds, upload_seconds,
-                static_cast<double>(renderer.texture_bytes()) / (1 << 20));
-    // How often each level was drawn: what --lod auto chose at this size.
-    std::printf("lod_frames");
-    for (std::size_t l = 0; l < levels.size(); ++l) std::printf(" %d:%d", levels[l], lod_frames[l]);
-    std::printf("\n");
-  }
+  if (o.bench > 0) report_bench(s, o, renderer, {seconds, cpu, upload_seconds, lod_frames});
   return 0;
 }
 
