@@ -380,10 +380,9 @@ cv::Mat Capture::image(const std::string& motion, int camera, int frame) const {
   const fs::path path = image_path(motion, camera, frame);
   std::error_code ec;
   if (!fs::exists(path, ec)) throw Error(path.string(), "no such frame");
-  cv::Mat image = path.extension() == ".png" || path.extension() == ".PNG" ? read_png(path, PngChannels::bgr)
-                  : is_frame_image_extension(path)
-                      ? read_frame_image(path)
-                      : videos_->with(path, rig_.cameras[camera], [&](VideoReader& r) { return r.read(frame); });
+  const bool still = path.extension() == ".png" || path.extension() == ".PNG" || is_frame_image_extension(path);
+  cv::Mat image = still ? read_image_file(path)
+                        : videos_->with(path, rig_.cameras[camera], [&](VideoReader& r) { return r.read(frame); });
   check_size(image, rig_.cameras[camera], path);
   return image;
 }

@@ -1,4 +1,5 @@
 #include "formats/frame_image.h"
+#include "formats/png.h"
 
 #include "libshared/error.h"
 
@@ -65,6 +66,10 @@ cv::Mat read_frame_image(const fs::path& path) {
   std::copy(pixels, pixels + static_cast<std::size_t>(width) * height * 3, image.data);
   std::free(pixels);
   return image;
+}
+
+cv::Mat read_image_file(const fs::path& path) {
+  return is_frame_image_extension(path) ? read_frame_image(path) : read_png(path, PngChannels::bgr);
 }
 
 } // namespace gv

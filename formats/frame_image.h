@@ -21,4 +21,9 @@ bool is_frame_image_extension(const std::filesystem::path& path);
 // loaded.
 cv::Mat read_frame_image(const std::filesystem::path& path);
 
+// Any camera frame stored as an image: read_frame_image for the extensions above, formats/png (no module
+// to load) for everything else, which is then refused unless it is a PNG. 8-bit BGR; gv::Error(path,
+// reason). The capture's frames and gv-key's single images come through here.
+cv::Mat read_image_file(const std::filesystem::path& path);
+
 } // namespace gv

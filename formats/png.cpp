@@ -102,7 +102,13 @@ cv::Mat read_png(const fs::path& path, PngChannels channels) {
   if (!is_png(bytes)) throw Error(path.string(), "not a PNG file");
   cv::Mat image;
   std::vector<png_bytep> rows;
-  if (!decode(bytes, channels, image, rows) || image.empty()) throw Error(path.string(), "corrupt or truncated PNG");
+  if (!decode(bytes, channels, image, rows) || image.empty()) {
+    // A file cut short has lost its last chunk: say so, where a damaged one is only corrupt or truncated.
+    static const unsigned char iend[4] = {'I', 'E', 'N', 'D'};
+    if (std::search(bytes.begin(), bytes.end(), iend, iend + 4) == bytes.end())
+      throw Error(path.string(), "truncated PNG (no IEND chunk)");
+    throw Error(path.string(), "corrupt or truncated PNG");
+  }
   return image;
 }
 

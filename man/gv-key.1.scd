@@ -14,7 +14,8 @@ gv-key - chroma-key the person out of blue- or green-screen images
 
 *gv-key* writes the mask of the person (8-bit PNG, 255 = person) that *gv-hull* carves with. Given a
 capture folder it keys one frame of one motion in every camera and writes
-_CAPTURE_/_M_/mask/<camera>/_F_.png; given an image it writes one mask.
+_CAPTURE_/_M_/mask/<camera>/_F_.png; given an image (PNG, JPEG, TIFF, DPX or OpenEXR, read as a
+capture's frames are) it writes one mask.
 
 The backdrop is estimated from the image's border (or taken from a clean plate): the chromaticity of its
 bright pixels (mean and covariance, outliers such as LED points trimmed) must be blue or green, and if a

@@ -102,7 +102,7 @@ TEST_F(TinyCapture, BadFrames) {
   expect_error([&] { capture.image("walk", 1, 1); }, "camB/0001.png", "image is 10×10, camera camB is 32×24");
   const fs::path png = dir / "walk" / "camA" / "0002.png";
   fs::resize_file(png, fs::file_size(png) / 2);
-  expect_error([&] { capture.image("walk", 0, 2); }, "camA/0002.png", "corrupt or truncated PNG");
+  expect_error([&] { capture.image("walk", 0, 2); }, "camA/0002.png", "truncated PNG (no IEND chunk)");
   {
     const fs::path flipped = dir / "walk" / "camB" / "0002.png";
     std::fstream f(flipped, std::ios::in | std::ios::out | std::ios::binary);

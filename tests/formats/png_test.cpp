@@ -113,8 +113,21 @@ TEST(Png, RefusesBadFiles) {
   expect_error(path, "corrupt or truncated PNG");
   ASSERT_TRUE(cv::imwrite(path.string(), pattern(CV_8UC3)));
   fs::resize_file(path, fs::file_size(path) - 20);
-  expect_error(path, "corrupt or truncated PNG");
+  expect_error(path, "truncated PNG (no IEND chunk)");
   fs::remove(path);
 }
 
 } // namespace
+
+// The size from the header alone, as gv-import takes a camera's from its first image.
+TEST(Png, SizeFromTheHeader) {
+  const fs::path path = temp("size.png");
+  ASSERT_TRUE(gv::write_png(path, cv::Mat(7, 13, CV_8UC1, cv::Scalar(9))));
+  const std::optional<cv::Size> size = gv::png_size(path);
+  ASSERT_TRUE(size);
+  EXPECT_EQ(*size, cv::Size(13, 7));
+  std::ofstream(path) << "not a picture, though long enough for a header";
+  EXPECT_FALSE(gv::png_size(path));
+  EXPECT_FALSE(gv::png_size(temp("missing.png")));
+  fs::remove(path);
+}

@@ -1,19 +1,15 @@
 #include "tools/gv-key/key_files.h"
 
-#include "formats/png.h"
-
 #include "formats/capture.h"
+#include "formats/frame_image.h"
+#include "formats/png.h"
 #include "libshared/atomic_output.h"
 #include "libshared/context.h"
 #include "libshared/error.h"
 #include "libshared/parallel_for.h"
 
-#include <opencv2/imgcodecs.hpp>
-
 #include <filesystem>
-#include <fstream>
 #include <iostream>
-#include <iterator>
 #include <vector>
 
 namespace fs = std::filesystem;
@@ -25,14 +21,7 @@ cv::Mat read_image(const std::string& path) {
   std::error_code ec;
   if (!fs::exists(path, ec)) throw Error(path, "no such file");
   if (fs::is_directory(path, ec)) throw Error(path, "is a folder, not an image");
-  // libpng reports a cut-off file on stderr by itself; catch it first so that the error stays one line.
-  std::ifstream in(path, std::ios::binary);
-  std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  if (bytes.compare(0, 8, "\x89PNG\r\n\x1a\n") == 0 && bytes.find("IEND") == std::string::npos)
-    throw Error(path, "truncated PNG (no IEND chunk)");
-  cv::Mat image = cv::imread(path, cv::IMREAD_COLOR);
-  if (image.empty()) throw Error(path, "not an image OpenCV can read (empty, truncated or another format)");
-  return image;
+  return read_image_file(path);
 }
 
 void write_mask(const cv::Mat& mask, const fs::path& path) {

@@ -8,8 +8,8 @@
 
 namespace gv::key {
 
-// The image at `input` (any format OpenCV reads) keyed into the mask at `output`, against the clean
-// plate image at `plate` unless it is empty. Throws gv::Error(file, reason).
+// The image at `input` (PNG, JPEG, TIFF, DPX or OpenEXR, read as the capture reads its frames) keyed
+// into the mask at `output`, against the clean plate image at `plate` unless it is empty. Throws gv::Error(file, reason).
 void key_image_file(const std::string& input, const std::string& output, const std::string& plate,
                     const KeyOptions& options);
 
