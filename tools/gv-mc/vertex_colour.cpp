@@ -10,12 +10,7 @@ namespace gv {
 
 long colour_vertices(Mesh& mesh, const std::vector<Camera>& cameras, const std::vector<cv::Mat>& images) {
   const MeshArrays surface = mesh_arrays(mesh);
-  Eigen::MatrixX3d N(surface.V.rows(), 3);
-  for (auto v : mesh.vertices()) {
-    const auto& q = mesh.normal(v);
-    N.row(v.idx()) << q[0], q[1], q[2];
-  }
-  CameraColour seen = camera_colour(cameras, images, surface.V, surface.F, surface.V, N);
+  CameraColour seen = camera_colour(cameras, images, surface.V, surface.F, surface.V, surface.N);
 
   // Unseen vertices, ring by ring from the seen ones, in vertex order so the result is deterministic.
   std::vector<unsigned char> known = seen.seen;
