@@ -72,6 +72,51 @@ private:
   std::string path_;
 };
 
+MotionMeasures parse_measures(const Fields& in, const json& j, const std::string& field, int frames) {
+  MotionMeasures m;
+  auto it = j.find("measured");
+  if (it == j.end()) return m;
+  const json& v = *it;
+  const std::string name = Fields::join(field, "measured");
+  if (!v.is_object()) in.fail(name, "expected an object");
+  m.present = true;
+  if (v.contains("heel_strikes")) {
+    const json& s = v["heel_strikes"];
+    std::string sname = Fields::join(name, "heel_strikes");
+    if (!s.is_object()) in.fail(sname, "expected {\"left\": [...], \"right\": [...]}");
+    m.heel_strikes[0] = in.frames(s, sname, "left", frames);
+    m.heel_strikes[1] = in.frames(s, sname, "right", frames);
+    m.has_strikes = true;
+  }
+  if (v.contains("cycle")) {
+    std::vector<int> cycle = in.frames(v, name, "cycle", frames);
+    if (cycle.size() != 2 || cycle[0] > cycle[1]) in.fail(Fields::join(name, "cycle"), "expected [start, end], start ≤ end");
+    m.cycle_start = cycle[0];
+    m.cycle_end = cycle[1];
+  }
+  for (auto [key, target] : {std::pair<const char*, double*>{"cycle_distance", &m.cycle_distance},
+                             {"step_distance", &m.step_distance},
+                             {"leave_distance", &m.leave_distance},
+                             {"enter_distance", &m.enter_distance}})
+    if (v.contains(key)) {
+      *target = in.number(v, name, key);
+      if (*target < 0) in.fail(Fields::join(name, key), "must not be negative");
+    }
+  return m;
+}
+
+json measures_json(const MotionMeasures& m) {
+  json out = json::object();
+  if (m.has_strikes) out["heel_strikes"] = {{"left", m.heel_strikes[0]}, {"right", m.heel_strikes[1]}};
+  if (m.cycle_start >= 0) out["cycle"] = {m.cycle_start, m.cycle_end};
+  for (auto [key, value] : {std::pair<const char*, double>{"cycle_distance", m.cycle_distance},
+                            {"step_distance", m.step_distance},
+                            {"leave_distance", m.leave_distance},
+                            {"enter_distance", m.enter_distance}})
+    if (value >= 0) out[key] = value;
+  return out;
+}
+
 MotionClip parse_clip(const Fields& in, const json& j, const std::string& field, bool transition) {
   if (!j.is_object()) in.fail(field, "expected an object");
   MotionClip c;
@@ -105,6 +150,7 @@ MotionClip parse_clip(const Fields& in, const json& j, const std::string& field,
     c.leave = in.frames(j, field, "leave", c.frames);
     c.enter = in.frames(j, field, "enter", c.frames);
   }
+  c.measured = parse_measures(in, j, field, c.frames);
   return c;
 }
 
@@ -181,13 +227,17 @@ void write_motion_graph(const MotionGraph& graph, const std::string& path) {
   j["version"] = 1;
   j["fps"] = graph.fps;
   j["clips"] = json::array();
-  for (const MotionClip& c : graph.clips)
+  for (const MotionClip& c : graph.clips) {
     j["clips"].push_back({{"name", c.name}, {"video", c.video}, {"frames", c.frames}, {"cyclic", c.cyclic},
                           {"leave", c.leave}, {"enter", c.enter}, {"root", root_json(c.root)}});
+    if (c.measured.present) j["clips"].back()["measured"] = measures_json(c.measured);
+  }
   j["transitions"] = json::array();
-  for (const MotionClip& t : graph.transitions)
+  for (const MotionClip& t : graph.transitions) {
     j["transitions"].push_back({{"name", t.name}, {"video", t.video}, {"frames", t.frames}, {"from", t.from},
                                 {"to", t.to}, {"leave", t.leave}, {"enter", t.enter}, {"root", root_json(t.root)}});
+    if (t.measured.present) j["transitions"].back()["measured"] = measures_json(t.measured);
+  }
   AtomicOutput out(path);
   {
     std::ofstream f(out.temp_path(), std::ios::binary);

@@ -13,6 +13,14 @@
 //
 // For a transition, "leave" holds the frame of `from` where the transition starts and "enter" the frame of
 // `to` where it arrives.
+//
+// What gv-graph measured, for a person to check, rides along in an optional "measured" object per clip
+// or transition (readers that do not know it pass it by; this one reads and round-trips it):
+//   "measured": { "heel_strikes": {"left": [8], "right": [21]},   // frames of this clip
+//                 "cycle": [0, 25], "cycle_distance": 0.004,      // clips: one whole cycle, its loop's distance
+//                 "step_distance": 0.03,                          // the clip's median frame-to-frame distance
+//                 "leave_distance": 0.02, "enter_distance": 0.03 } // transitions: the joins' distances
+// Every field of it is optional; distances are gv-graph's shape-and-motion distance (0: alike).
 #include <Eigen/Core>
 
 #include <string>
@@ -25,6 +33,16 @@ struct RootPose {
   double heading = 0; // about the rig's up axis, radians
 };
 
+// What gv-graph measured on a clip; absent fields are empty or negative.
+struct MotionMeasures {
+  bool present = false;                   // written only when true
+  std::vector<int> heel_strikes[2];       // left, right; both absent when the clip was not searched
+  bool has_strikes = false;
+  int cycle_start = -1, cycle_end = -1;   // clips
+  double cycle_distance = -1, step_distance = -1;
+  double leave_distance = -1, enter_distance = -1; // transitions
+};
+
 struct MotionClip {
   std::string name;
   std::string video;
@@ -34,6 +52,7 @@ struct MotionClip {
   std::vector<int> leave;       // frames (of this clip, or of `from` for a transition) to leave at
   std::vector<int> enter;       // frames (of this clip, or of `to` for a transition) to enter at
   std::string from, to;         // transitions only
+  MotionMeasures measured;
 };
 
 struct MotionGraph {

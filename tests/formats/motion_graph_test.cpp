@@ -77,6 +77,39 @@ TEST(MotionGraph, RoundTrip) {
   EXPECT_EQ(slurp(path), slurp(again));
 }
 
+// What gv-graph measured travels with the graph and comes back as written, byte for byte.
+TEST(MotionGraph, MeasuresRoundTrip) {
+  gv::MotionGraph g = small_graph();
+  gv::MotionMeasures& m = g.clips[1].measured;
+  m.present = m.has_strikes = true;
+  m.heel_strikes[0] = {3, 16};
+  m.heel_strikes[1] = {9};
+  m.cycle_start = 1;
+  m.cycle_end = 24;
+  m.cycle_distance = 0.004;
+  m.step_distance = 0.03;
+  gv::MotionMeasures& t = g.transitions[0].measured;
+  t.present = true;
+  t.leave_distance = 0.02;
+  t.enter_distance = 0.05;
+  auto path = scratch("measured.json");
+  gv::write_motion_graph(g, path.string());
+  gv::MotionGraph read = gv::read_motion_graph(path.string());
+  EXPECT_FALSE(read.clips[0].measured.present);
+  EXPECT_EQ(read.clips[1].measured.heel_strikes[0], (std::vector<int>{3, 16}));
+  EXPECT_EQ(read.clips[1].measured.heel_strikes[1], std::vector<int>{9});
+  EXPECT_EQ(read.clips[1].measured.cycle_start, 1);
+  EXPECT_EQ(read.clips[1].measured.cycle_end, 24);
+  EXPECT_EQ(read.clips[1].measured.cycle_distance, 0.004);
+  EXPECT_FALSE(read.transitions[0].measured.has_strikes);
+  EXPECT_EQ(read.transitions[0].measured.enter_distance, 0.05);
+  EXPECT_EQ(read.transitions[0].measured.cycle_start, -1);
+  auto again = scratch("measured-again.json");
+  gv::write_motion_graph(read, again.string());
+  EXPECT_EQ(slurp(path), slurp(again));
+  EXPECT_NE(slurp(path).find(R"("cycle": [)"), std::string::npos);
+}
+
 TEST(MotionGraph, SchemaErrorsNameTheField) {
   const std::string head = R"({"format": "gv-motion-graph", "version": 1, "fps": 25, )";
   const std::string idle =
@@ -99,6 +132,14 @@ TEST(MotionGraph, SchemaErrorsNameTheField) {
                      R"(], "transitions": [{"name": "t", "video": "t.avi", "frames": 1, "root": [[0,0,0,0]], "from": "idle", "to": "jog", "leave": [0], "enter": [0]}]})"),
             "transitions[0].to: no clip named 'jog'");
   EXPECT_EQ(error_of(head + R"("fps": -1})"), "fps: must be positive");
+  const std::string measured =
+      R"({"name": "idle", "video": "i.avi", "frames": 2, "cyclic": true, "root": [[0,0,0,0],[0,0,0,0]], "leave": [0], "enter": [0], "measured": )";
+  EXPECT_EQ(error_of(head + R"("clips": [)" + measured + R"({"cycle": [1, 0]}}], "transitions": []})"),
+            "clips[0].measured.cycle: expected [start, end], start ≤ end");
+  EXPECT_EQ(error_of(head + R"("clips": [)" + measured + R"({"heel_strikes": {"left": [2], "right": []}}}], "transitions": []})"),
+            "clips[0].measured.heel_strikes.left[0]: frame 2 outside 0..1");
+  EXPECT_EQ(error_of(head + R"("clips": [)" + measured + R"({"cycle_distance": -1}}], "transitions": []})"),
+            "clips[0].measured.cycle_distance: must not be negative");
 }
 
 TEST(MotionGraph, MissingFile) {
