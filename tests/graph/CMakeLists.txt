@@ -1,0 +1,1 @@
+gv_add_unit_test(graph_test SOURCES graph_test.cpp LIBS gv_graph gv_remesh gv_sphmap gv_synth gv_format_geometry_video)
