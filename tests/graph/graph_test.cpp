@@ -192,6 +192,7 @@ TEST(Graph, RefusesBadClips) {
   // Idle and jog have nothing alike: the transition between them cannot join.
   filmed("idle");
   filmed("jog");
+  filmed("walk-jog");
   fs::copy_file(scratch() / "walk-jog.avi", scratch() / "idle-jog.avi", fs::copy_options::overwrite_existing);
   GraphOptions o;
   o.inputs = {(scratch() / "idle.avi").string(), (scratch() / "jog.avi").string(), (scratch() / "idle-jog.avi").string()};
@@ -202,7 +203,7 @@ TEST(Graph, RefusesBadClips) {
     FAIL() << "a walk-jog joined idle";
   } catch (const Error& e) {
     EXPECT_EQ(e.file(), o.inputs[2]);
-    EXPECT_NE(e.reason().find("nothing in " + o.inputs[0] + " alike enough"), std::string::npos) << e.reason();
+    EXPECT_NE(e.reason().find("no frame of " + o.inputs[0] + " is alike enough"), std::string::npos) << e.reason();
   }
 }
 

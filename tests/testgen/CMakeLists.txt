@@ -11,6 +11,7 @@ add_executable(gv-testgen
   registry.cpp
   remesh.cpp
   rig.cpp
+  synth_clip.cpp
   volume.cpp
 )
 target_compile_options(gv-testgen PRIVATE ${GV_WARNINGS})
@@ -24,3 +25,4 @@ target_link_libraries(gv-testgen PRIVATE opencv_imgcodecs opencv_imgproc)
 target_link_libraries(gv-testgen PRIVATE gv_format_voxel_volume)
 target_link_libraries(gv-testgen PRIVATE gv_remesh)
 target_link_libraries(gv-testgen PRIVATE gv_format_motion_graph)
+target_link_libraries(gv-testgen PRIVATE gv_synth gv_sphmap)

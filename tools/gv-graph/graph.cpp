@@ -100,7 +100,7 @@ MotionClip graph_entry(const Analysis& a, const FloorFrame& floor, const fs::pat
 }
 
 [[noreturn]] void too_far(const Analysis& t, const Analysis& clip, const Join& j, const char* what, double limit) {
-  throw Error(t.samples.path, "nothing in " + clip.samples.path + " alike enough to " + what + ": the nearest, frame " +
+  throw Error(t.samples.path, "no frame of " + clip.samples.path + " is alike enough to " + what + ": the nearest, frame " +
                                   std::to_string(j.nearest) + ", is " + fixed(j.distance) + " apart, more than " +
                                   "--max-distance " + fixed(limit));
 }
@@ -206,8 +206,8 @@ MotionGraph build_motion_graph(const GraphOptions& o) {
         best_leave = l, best_enter = e, best_from = from, best_to = to;
       }
     }
-    if (best_leave.distance > o.max_distance) too_far(a, clips[index[best_from]], best_leave, "leave it for this", o.max_distance);
-    if (best_enter.distance > o.max_distance) too_far(a, clips[index[best_to]], best_enter, "enter it from this", o.max_distance);
+    if (best_leave.distance > o.max_distance) too_far(a, clips[index[best_from]], best_leave, "lead into its first frame", o.max_distance);
+    if (best_enter.distance > o.max_distance) too_far(a, clips[index[best_to]], best_enter, "follow its last frame", o.max_distance);
     t = graph_entry(a, floor, base);
     t.from = best_from;
     t.to = best_to;

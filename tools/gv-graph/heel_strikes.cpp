@@ -9,6 +9,8 @@ namespace {
 
 // Below the knee, as a fraction of the standing height.
 constexpr double kFootRegion = 0.12;
+// A foot's height and its heel's length, per metre of standing height.
+constexpr double kFootHeight = 0.08 / 1.75, kHeelLength = 0.05 / 1.75;
 // How far above its floor a foot still stands on it, per metre of standing height (1 cm for 1.75 m:
 // the sole's sampling and the floor's shadow in a reconstruction are finer than that).
 constexpr double kContact = 0.01 / 1.75;
@@ -28,18 +30,28 @@ std::array<FootTrack, 2> foot_tracks(const ClipSamples& clip, const std::vector<
       int side = (p.head<2>().cast<double>() - root[f].position.head<2>()).dot(left) > 0 ? 0 : 1;
       lowest[side] = std::min(lowest[side], static_cast<double>(p.z()));
     }
+    const Eigen::Vector2d forward(std::cos(root[f].heading), std::sin(root[f].heading));
     for (int side = 0; side < 2; ++side) {
+      // The foot: its surface within a foot's height of its lowest point; the heel: the rear of it.
+      auto on_foot = [&](const Eigen::Vector3f& p) {
+        if (p.z() > lowest[side] + kFootHeight * height) return false;
+        int s = (p.head<2>().cast<double>() - root[f].position.head<2>()).dot(left) > 0 ? 0 : 1;
+        return s == side;
+      };
+      double rear = inf;
+      for (const Eigen::Vector3f& p : frame.point)
+        if (on_foot(p)) rear = std::min(rear, p.head<2>().cast<double>().dot(forward));
+      double heel = inf;
       Eigen::Vector2d ground = Eigen::Vector2d::Zero();
       double area = 0;
       for (std::size_t i = 0; i < frame.point.size(); ++i) {
         const Eigen::Vector3f& p = frame.point[i];
-        if (p.z() > lowest[side] + 0.02 * height / 1.75) continue;
-        int s = (p.head<2>().cast<double>() - root[f].position.head<2>()).dot(left) > 0 ? 0 : 1;
-        if (s != side) continue;
+        if (!on_foot(p) || p.head<2>().cast<double>().dot(forward) > rear + kHeelLength * height) continue;
+        heel = std::min(heel, static_cast<double>(p.z()));
         ground += frame.area[i] * p.head<2>().cast<double>();
         area += frame.area[i];
       }
-      feet[side].lowest.push_back(lowest[side]);
+      feet[side].lowest.push_back(heel);
       feet[side].ground.push_back(area > 0 ? Eigen::Vector2d(ground / area) : Eigen::Vector2d::Zero());
     }
   }
