@@ -9,13 +9,15 @@
 #   OUT/M/F.ply                     gv-mc         the mesh (coloured from the cameras when gv-mc can)
 #   OUT/M/F.sphere.ply              gv-sphmap     the mesh with its spherical embedding
 #   OUT/M/F.exr                     gv-remesh     the geometry image, coloured from the cameras
-# and per motion OUT/M.avi (gv-video encode), the motion's geometry video. Every file is a real target
+# and per motion OUT/M.avi (gv-video encode), the motion's geometry video; `make graph` joins the videos into
+# OUT/graph.json (gv-graph: cycles, heel strikes, root motion and transitions found in the videos alone;
+# ONE_SHOT names the one-shot moves, the kick by default). Every file is a real target
 # with real prerequisites, so a changed image, mask or tool rebuilds only what depends on it, `make -j`
 # runs frames in parallel, and every intermediate stays for inspection. `make -k` builds every frame it
 # can when some fail; the motion of a failed frame gets no video.
 #
 # Knobs: THREADS (each tool's own threads, default 1 since make -j runs the frames in parallel),
-# KEY_FLAGS, HULL_FLAGS, PHOTOHULL_FLAGS, MC_FLAGS, SPHMAP_FLAGS, REMESH_FLAGS, VIDEO_FLAGS.
+# KEY_FLAGS, HULL_FLAGS, PHOTOHULL_FLAGS, MC_FLAGS, SPHMAP_FLAGS, REMESH_FLAGS, VIDEO_FLAGS, GRAPH_FLAGS.
 SHELL := bash
 .SHELLFLAGS := -eu -o pipefail -c
 .DELETE_ON_ERROR:
@@ -34,6 +36,9 @@ $(error character.mk: $(CAPTURE): no cameras.yaml, not a capture tree)
 endif
 
 BIN ?= $(dir $(lastword $(MAKEFILE_LIST)))../build/bin
+empty :=
+space := $(empty) $(empty)
+comma := ,
 THREADS ?= 1
 KEY := $(BIN)/gv-key
 HULL := $(BIN)/gv-hull
@@ -42,7 +47,8 @@ MC := $(BIN)/gv-mc
 SPHMAP := $(BIN)/gv-sphmap
 REMESH := $(BIN)/gv-remesh
 VIDEO := $(BIN)/gv-video
-$(foreach t,$(KEY) $(HULL) $(MC) $(SPHMAP) $(REMESH) $(VIDEO),$(if $(wildcard $(t)),,$(error character.mk: $(t) is not built: build it or name its folder with BIN=DIR)))
+GRAPH := $(BIN)/gv-graph
+$(foreach t,$(KEY) $(HULL) $(MC) $(SPHMAP) $(REMESH) $(VIDEO) $(GRAPH),$(if $(wildcard $(t)),,$(error character.mk: $(t) is not built: build it or name its folder with BIN=DIR)))
 # gv-mc colours its mesh from the cameras once it has --capture; the geometry image is coloured either way.
 MC_COLOUR := $(if $(shell $(MC) --help 2> /dev/null | grep -e --capture),--capture $(CAPTURE))
 RIG := $(CAPTURE)/cameras.yaml
@@ -72,6 +78,7 @@ meshes := $(stems:%=$(OUT)/%.ply)
 spheres := $(stems:%=$(OUT)/%.sphere.ply)
 images_out := $(stems:%=$(OUT)/%.exr)
 videos := $(MOTIONS:%=$(OUT)/%.avi)
+ONE_SHOT ?= $(filter kick,$(MOTIONS))
 
 # Every file is named here, so none is an intermediate that make would delete.
 all: $(videos) $(images_out) $(spheres) $(meshes) $(photos) $(hulls)
@@ -83,7 +90,8 @@ meshes: $(meshes)
 spheres: $(spheres)
 images: $(images_out)
 videos: $(videos)
-.PHONY: all masks hulls photos meshes spheres images videos
+graph: $(OUT)/graph.json
+.PHONY: all masks hulls photos meshes spheres images videos graph
 
 # gv-key keys every camera of a frame in one run: the frame's masks are one grouped target.
 define key_rule
@@ -112,3 +120,6 @@ $(OUT)/%.exr: $(OUT)/%.sphere.ply $$(call images,$$*) $(RIG) $(REMESH)
 
 $(OUT)/%.avi: $$(addsuffix .exr,$$(addprefix $(OUT)/$$*/,$$(call frames,$$*))) $(VIDEO)
 	$(VIDEO) encode $(VIDEO_FLAGS) --threads $(THREADS) $(filter %.exr,$^) -o $@
+
+$(OUT)/graph.json: $(videos) $(RIG) $(GRAPH)
+	$(GRAPH) $(GRAPH_FLAGS) --threads $(THREADS) $(videos) --rig $(RIG) $(if $(ONE_SHOT),--one-shot $(subst $(space),$(comma),$(strip $(ONE_SHOT)))) -o $@
