@@ -51,8 +51,9 @@ std::vector<FrameDescriptor> descriptors(const ClipSamples& clip, const std::vec
 }
 
 // Root motion, cycle and strikes of one clip. A cyclic clip's headings are averaged over its own cycle,
-// found first with a second's average.
-void analyse(Analysis& a, const GraphOptions& o) {
+// found first with a second's average; another clip's over the cycles of the clips it goes between
+// (`cycles`).
+void analyse(Analysis& a, const GraphOptions& o, const std::vector<int>& cycles) {
   const ClipSamples& clip = a.samples;
   const int frames = static_cast<int>(clip.frames.size());
   const int min_length = std::max(4, static_cast<int>(std::lround(o.min_cycle * clip.fps)));
@@ -62,11 +63,11 @@ void analyse(Analysis& a, const GraphOptions& o) {
                                std::to_string(min_length) + " at " + fixed(clip.fps, 0) + " fps; --one-shot " +
                                clip.name + " if it is not cyclic)");
   const double height = body_height(clip);
-  a.root = root_motion(clip, static_cast<int>(std::lround(clip.fps)));
+  a.root = root_motion(clip, cyclic || cycles.empty() ? std::vector<int>{static_cast<int>(std::lround(clip.fps))} : cycles);
   a.motion.frames = descriptors(clip, a.root);
   if (cyclic) {
     Cycle c = find_cycle(a.motion.frames, min_length, o.window);
-    a.root = root_motion(clip, c.length());
+    a.root = root_motion(clip, {c.length()});
     a.motion.frames = descriptors(clip, a.root);
     c = find_cycle(a.motion.frames, min_length, o.window);
     if (c.distance > o.max_distance)
@@ -165,14 +166,27 @@ MotionGraph build_motion_graph(const GraphOptions& o) {
       a.to = name.substr(dash + 1);
     }
   }
+  // The cyclic clips first: the others' headings are averaged over their cycles.
+  std::vector<int> all_cycles;
   for (std::size_t i = 0; i < paths.size(); ++i) {
+    if (clips[i].transition || clips[i].one_shot) continue;
     clips[i].samples = read_clip_samples(paths[i], floor);
-    analyse(clips[i], o);
+    analyse(clips[i], o, {});
+    all_cycles.push_back(clips[i].motion.cycle.length());
   }
-  for (const Analysis& a : clips)
-    if (a.transition && (clips[index[a.from]].transition || clips[index[a.from]].one_shot ||
-                         clips[index[a.to]].transition || clips[index[a.to]].one_shot))
-      throw Error(a.samples.path, "a transition must join two cyclic clips, and " + a.from + " or " + a.to + " is not one");
+  for (std::size_t i = 0; i < paths.size(); ++i) {
+    Analysis& a = clips[i];
+    if (!a.transition && !a.one_shot) continue;
+    a.samples = read_clip_samples(paths[i], floor);
+    std::vector<int> cycles = all_cycles;
+    if (a.transition) {
+      const Analysis &from = clips[index[a.from]], &to = clips[index[a.to]];
+      if (from.transition || from.one_shot || to.transition || to.one_shot)
+        throw Error(a.samples.path, "a transition must join two cyclic clips, and " + a.from + " or " + a.to + " is not one");
+      cycles = {from.motion.cycle.length(), to.motion.cycle.length()};
+    }
+    analyse(a, o, cycles);
+  }
 
   const fs::path base = fs::absolute(fs::path(o.output)).lexically_normal().parent_path();
   MotionGraph graph;

@@ -3,6 +3,7 @@
 #include <Eigen/Eigenvalues>
 
 #include <algorithm>
+#include <limits>
 #include <cmath>
 #include <numbers>
 
@@ -11,8 +12,13 @@ namespace {
 
 // The trunk, as a fraction of the standing height: from the hips to below the armpits.
 constexpr double kTrunkLow = 0.4, kTrunkHigh = 0.7;
+// The trunk's half-width (the hips'), per metre of standing height: the root is the centre of what lies
+// within it, so that the arms, and a leg kicked up into the band, move it little.
+constexpr double kTrunkReach = 0.2 / 1.75;
 // The sole and, above it, the ankle: the toes lie ahead of the ankle whatever the foot is doing.
 constexpr double kSole = 0.03, kAnkleLow = 0.05, kAnkleHigh = 0.09;
+// A clip whose root travels this far (per metre of standing height) along its heading goes somewhere.
+constexpr double kTravel = 0.25 / 1.75;
 
 struct Band {
   Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
@@ -20,23 +26,40 @@ struct Band {
   double area = 0;
 };
 
-Band band(const FrameSamples& frame, double low, double high) {
+// The surface between two heights; with `reach` > 0, only what lies within reach (horizontally) of its
+// centroid, found again twice: a leg kicked up into the band, far from the trunk, drops out.
+Band band(const FrameSamples& frame, double low, double high, double reach = 0) {
   Band b;
-  for (std::size_t i = 0; i < frame.point.size(); ++i) {
-    const Eigen::Vector3d p = frame.point[i].cast<double>();
-    if (p.z() < low || p.z() >= high) continue;
-    b.centroid += frame.area[i] * p;
-    b.area += frame.area[i];
+  const double inf = std::numeric_limits<double>::infinity();
+  auto inside = [&](const Eigen::Vector3d& p, const Eigen::Vector3d& centre, double r) {
+    return p.z() >= low && p.z() < high && (p - centre).head<2>().squaredNorm() <= r * r;
+  };
+  for (int pass = 0; pass < (reach > 0 ? 3 : 1); ++pass) {
+    const Eigen::Vector3d centre = b.centroid;
+    const double r = pass == 0 ? inf : reach;
+    Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+    double area = 0;
+    for (std::size_t i = 0; i < frame.point.size(); ++i) {
+      const Eigen::Vector3d p = frame.point[i].cast<double>();
+      if (!inside(p, centre, r)) continue;
+      sum += frame.area[i] * p;
+      area += frame.area[i];
+    }
+    if (area <= 0) break;
+    b.centroid = sum / area;
+    b.area = area;
   }
   if (b.area <= 0) return b;
-  b.centroid /= b.area;
+  b.spread.setZero();
+  double area = 0;
   for (std::size_t i = 0; i < frame.point.size(); ++i) {
     const Eigen::Vector3d p = frame.point[i].cast<double>();
-    if (p.z() < low || p.z() >= high) continue;
+    if (!inside(p, b.centroid, reach > 0 ? reach : inf)) continue;
     Eigen::Vector2d d = (p - b.centroid).head<2>();
     b.spread += frame.area[i] * d * d.transpose();
+    area += frame.area[i];
   }
-  b.spread /= b.area;
+  if (area > 0) b.spread /= area;
   return b;
 }
 
@@ -65,16 +88,19 @@ double toe_cue(const FrameSamples& frame, const Eigen::Vector3d& root, const Eig
 }
 
 // The trunk turns to and fro with every step (the pelvis and the swinging arms): the walking direction
-// is its mean over a window as long as the motion's cycle, which that oscillation averages out of. The
-// window keeps its length at the ends of the clip, shifted inwards.
-void smooth_headings(std::vector<RootPose>& root, int window) {
+// is its mean over a window as long as the motion's cycle, which that oscillation averages out of; one
+// window after the other for a motion that changes from one cycle to another. Each window keeps its
+// length at the ends of the clip, shifted inwards.
+void smooth_headings(std::vector<RootPose>& root, const std::vector<int>& windows) {
   const int n = static_cast<int>(root.size());
-  window = std::clamp(window, 1, n);
-  std::vector<double> sum(static_cast<std::size_t>(n) + 1, 0.0);
-  for (int f = 0; f < n; ++f) sum[f + 1] = sum[f] + root[f].heading;
-  for (int f = 0; f < n; ++f) {
-    int first = std::clamp(f - window / 2, 0, n - window);
-    root[f].heading = (sum[first + window] - sum[first]) / window;
+  for (int window : windows) {
+    window = std::clamp(window, 1, n);
+    std::vector<double> sum(static_cast<std::size_t>(n) + 1, 0.0);
+    for (int f = 0; f < n; ++f) sum[f + 1] = sum[f] + root[f].heading;
+    for (int f = 0; f < n; ++f) {
+      int first = std::clamp(f - window / 2, 0, n - window);
+      root[f].heading = (sum[first + window] - sum[first]) / window;
+    }
   }
 }
 
@@ -91,14 +117,15 @@ double body_height(const ClipSamples& clip) {
   return top[top.size() / 2];
 }
 
-std::vector<RootPose> root_motion(const ClipSamples& clip, int window) {
+std::vector<RootPose> root_motion(const ClipSamples& clip, const std::vector<int>& windows) {
   const double H = body_height(clip);
   std::vector<RootPose> root;
-  double toes = 0; // toes ahead of the ankles, along the headings chosen so far, summed over frames
+  double toes = 0;   // toes ahead of the ankles, along the headings chosen so far, summed over frames
+  double travel = 0; // the root's travel along those headings
   for (const FrameSamples& f : clip.frames) {
     Band trunk = band(f, kTrunkLow * H, kTrunkHigh * H);
     RootPose r;
-    r.position = trunk.centroid;
+    r.position = band(f, kTrunkLow * H, kTrunkHigh * H, kTrunkReach * H).centroid;
     // The trunk is wider across than deep: its major axis points to the side, the heading is a quarter
     // turn from it. Of the two equivalents (mod π), the one nearest the previous frame's.
     Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> eigen(trunk.spread);
@@ -112,14 +139,17 @@ std::vector<RootPose> root_motion(const ClipSamples& clip, int window) {
     const Eigen::Vector2d forward(std::cos(heading), std::sin(heading));
     double cue = toe_cue(f, r.position, forward, H);
     toes += cue;
+    if (!root.empty()) travel += (r.position - root.back().position).head<2>().dot(forward);
     root.push_back(r);
   }
-  if (toes < 0)
+  // Which way the body faces: where it goes, in a clip that goes somewhere (people walk forwards); else
+  // where its toes point, which needs the feet sampled finely enough to tell the toes from the heel.
+  if (std::abs(travel) >= kTravel * H ? travel < 0 : toes < 0)
     for (RootPose& r : root) r.heading += std::numbers::pi;
   // One turn added or taken away for the whole clip, so that its first heading lies in (−π, π].
   double turns = std::round(root.front().heading / (2 * std::numbers::pi));
   for (RootPose& r : root) r.heading -= turns * 2 * std::numbers::pi;
-  smooth_headings(root, window);
+  smooth_headings(root, windows);
   return root;
 }
 
