@@ -6,8 +6,7 @@ gv-graph - build the motion graph of a character from its geometry videos alone
 
 # SYNOPSIS
 
-*gv-graph* _CLIP.avi_|_DIR_... *-o* _graph.json_ [*--rig* _cameras.yaml_] [*--one-shot* _NAME_,...]
-[*--max-distance* _D_] [*--min-cycle* _S_] [*--window* _K_] [_options_]
+*gv-graph* _CLIP.avi_|_DIR_... *-o* _graph.json_ [*--rig* _cameras.yaml_] [*--one-shot* _NAME_,...] [*--max-distance* _D_] [*--min-cycle* _S_] [*--window* _K_] [_options_]
 
 # DESCRIPTION
 
@@ -22,9 +21,10 @@ All clips must have one size and one frame rate. The floor and the up axis are t
 _up_ and _floor_ of *cameras.yaml*), else z up and the floor at z = 0. Per clip:
 
 *Root motion*: per frame, the centre of the trunk (the surface between 40 % and 70 % of the standing
-height, where the swinging limbs move in opposition) on the floor, and the heading, the normal of the
-trunk's wide side turned to where the feet point, averaged over the clip's cycle (a second for a clip
-without one) so that the twist of each step averages out.
+height, within the hips' half-width of its centre, so that the arms and a kicked leg move it little) on
+the floor, and the heading, the normal of that band's wide side, turned the way the clip travels (or,
+in a clip that stays put, the way the feet point), averaged over the clip's cycle, or over the cycles
+of the clips a transition joins, so that the twist of each step averages out.
 
 *Heel strikes*: per frame the lowest point of each foot (the surface below 12 % of the standing
 height, left or right of the heading); a strike where it comes down to within 1 cm (for 1.75 m) of
