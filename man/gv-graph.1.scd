@@ -61,8 +61,9 @@ written beside itself and renamed into place; same inputs, same bytes, whatever 
 	Clips that are one-shot moves, not cycles.
 
 *--max-distance* _D_
-	The farthest distance a transition's join or a cycle's loop may have (default 0.25); beyond it
-	*gv-graph* fails, naming the clips and how far apart they are.
+	The farthest distance a cycle's loop may have, and how much farther than the joined clip's
+	median frame-to-frame distance (which holds a reconstruction's noise) a transition's join may be
+	(default 0.25); beyond it *gv-graph* fails, naming the clips and how far apart they are.
 
 *--min-cycle* _S_
 	The shortest cycle, in seconds (default 0.4); a cyclic clip must have at least that many frames.

@@ -103,7 +103,7 @@ MotionClip graph_entry(const Analysis& a, const FloorFrame& floor, const fs::pat
 [[noreturn]] void too_far(const Analysis& t, const Analysis& clip, const Join& j, const char* what, double limit) {
   throw Error(t.samples.path, "no frame of " + clip.samples.path + " is alike enough to " + what + ": the nearest, frame " +
                                   std::to_string(j.nearest) + ", is " + fixed(j.distance) + " apart, more than " +
-                                  "--max-distance " + fixed(limit));
+                                  fixed(limit) + " (its frame-to-frame step and --max-distance)");
 }
 
 } // namespace
@@ -220,8 +220,14 @@ MotionGraph build_motion_graph(const GraphOptions& o) {
         best_leave = l, best_enter = e, best_from = from, best_to = to;
       }
     }
-    if (best_leave.distance > o.max_distance) too_far(a, clips[index[best_from]], best_leave, "lead into its first frame", o.max_distance);
-    if (best_enter.distance > o.max_distance) too_far(a, clips[index[best_to]], best_enter, "follow its last frame", o.max_distance);
+    // A join may be as far as the clip's own change from frame to frame (which holds the noise of a
+    // reconstruction, frame by frame) and --max-distance more.
+    const double leave_limit = o.max_distance + clips[index[best_from]].motion.cycle.step;
+    const double enter_limit = o.max_distance + clips[index[best_to]].motion.cycle.step;
+    if (best_leave.distance > leave_limit)
+      too_far(a, clips[index[best_from]], best_leave, "lead into its first frame", leave_limit);
+    if (best_enter.distance > enter_limit)
+      too_far(a, clips[index[best_to]], best_enter, "follow its last frame", enter_limit);
     t = graph_entry(a, floor, base);
     t.from = best_from;
     t.to = best_to;
