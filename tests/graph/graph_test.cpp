@@ -181,6 +181,24 @@ TEST(Graph, IdleAndKick) {
   EXPECT_LE(r.heading, 4.0);
 }
 
+// The strikes of the motions that are neither cycles nor the walk-jog above, found as gv-graph finds
+// them in a clip without a cycle (headings over a second). Measured: 8 of 8 within a frame; 2 extra,
+// both in the kick, as its kicking foot comes down past the standing one.
+TEST(Graph, StrikesOfTheOtherMotions) {
+  StrikeScore total;
+  for (std::string n : {"idle-walk", "walk-idle", "jog-walk", "kick"}) {
+    const synth::Motion& m = filmed(n);
+    ClipSamples clip = read_clip_samples((scratch() / (n + ".avi")).string(), FloorFrame{});
+    const double height = body_height(clip);
+    std::vector<RootPose> root = root_motion(clip, {25});
+    StrikeScore s = score(heel_strikes(foot_tracks(clip, root, height), -1, height), m.heel_strikes);
+    std::printf("%s: strikes %d of %d within a frame, %d extra\n", n.c_str(), s.matched, s.truth, s.extra);
+    total.matched += s.matched, total.truth += s.truth, total.extra += s.extra;
+  }
+  EXPECT_GE(total.matched, 0.95 * total.truth);
+  EXPECT_LE(total.extra, 2);
+}
+
 // Bad input: one line naming the clip.
 TEST(Graph, RefusesBadClips) {
   filmed("walk", 5, "walk-short");
