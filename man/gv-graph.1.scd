@@ -22,9 +22,10 @@ _up_ and _floor_ of *cameras.yaml*), else z up and the floor at z = 0. Per clip:
 
 *Root motion*: per frame, the centre of the trunk (the surface between 40 % and 70 % of the standing
 height, within the hips' half-width of its centre, so that the arms and a kicked leg move it little) on
-the floor, and the heading, the normal of that band's wide side, turned the way the clip travels (or,
-in a clip that stays put, the way the feet point), averaged over the clip's cycle, or over the cycles
-of the clips a transition joins, so that the twist of each step averages out.
+the floor, and the heading: at 0.5 m/s and faster, the direction the root travels over the clip's
+cycle (or the cycle of the clip a transition leaves); standing (below 0.1 m/s), the normal of the
+trunk's wide side, turned the way the feet point and averaged over the cycle (or the cycles of the
+clips a transition joins) so that the twist of each step averages out; in between, a mix of the two.
 
 *Heel strikes*: per frame the lowest point of each foot (the surface below 12 % of the standing
 height, left or right of the heading); a strike where it comes down to within 1 cm (for 1.75 m) of

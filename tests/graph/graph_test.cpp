@@ -101,10 +101,10 @@ const MotionClip& entry(const MotionGraph& g, const std::string& name) {
 }
 
 // Walk, jog and the transition between them, each one clip of gv-synth's: the cycles are the whole clips,
-// every true strike is found within a frame, the root within 2 cm and the heading within 3°, but for
-// the transition's heading, within 4°. Measured: strikes 7 of 7 within a frame, none extra; root within
-// 0.30 cm (walk), 0.56 cm (jog), 0.50 cm (walk-jog) once each clip's mean offset from gv-synth's pelvis
-// is taken out (the offsets: 0.4, 0.3 and 0.5 cm); heading within 1.16°, 0.85°, 3.49°.
+// every true strike is found within a frame, the root within 2 cm and the heading within 3°. Measured:
+// strikes 7 of 7 within a frame, none extra; root within 0.30 cm (walk), 0.56 cm (jog), 0.50 cm
+// (walk-jog) once each clip's mean offset from gv-synth's pelvis is taken out (the offsets: 0.4, 0.3 and
+// 0.5 cm); heading within 0.23°, 0.29°, 0.56°.
 TEST(Graph, WalkJogAgainstTheTruth) {
   std::map<std::string, const synth::Motion*> truth;
   for (std::string n : {"walk", "jog", "walk-jog"}) truth[n] = &filmed(n);
@@ -124,7 +124,7 @@ TEST(Graph, WalkJogAgainstTheTruth) {
                 "heading within %.2f°\n", n.c_str(), s.matched, s.truth, s.extra, 100 * r.position,
                 100 * r.offset.x(), 100 * r.offset.y(), r.heading);
     EXPECT_LE(r.position, 0.02) << n;
-    EXPECT_LE(r.heading, n == "walk-jog" ? 4.0 : 3.0) << n;
+    EXPECT_LE(r.heading, 3.0) << n;
   }
   EXPECT_GE(strikes.matched, 0.95 * strikes.truth);
   EXPECT_EQ(strikes.extra, 0);
@@ -182,8 +182,10 @@ TEST(Graph, IdleAndKick) {
 }
 
 // The strikes of the motions that are neither cycles nor the walk-jog above, found as gv-graph finds
-// them in a clip without a cycle (headings over a second). Measured: 8 of 8 within a frame; 2 extra,
-// both in the kick, as its kicking foot comes down past the standing one.
+// them in a clip without a cycle (headings over a second), and their root motion. Measured: 8 of 8
+// within a frame; 2 extra, both in the kick, as its kicking foot comes down past the standing one; root
+// within 0.39, 0.29 and 0.52 cm and heading within 0.86°, 2.78° and 0.62° in idle-walk, walk-idle and
+// jog-walk (the kick's heading is IdleAndKick's).
 TEST(Graph, StrikesOfTheOtherMotions) {
   StrikeScore total;
   for (std::string n : {"idle-walk", "walk-idle", "jog-walk", "kick"}) {
@@ -192,7 +194,13 @@ TEST(Graph, StrikesOfTheOtherMotions) {
     const double height = body_height(clip);
     std::vector<RootPose> root = root_motion(clip, {25});
     StrikeScore s = score(heel_strikes(foot_tracks(clip, root, height), -1, height), m.heel_strikes);
-    std::printf("%s: strikes %d of %d within a frame, %d extra\n", n.c_str(), s.matched, s.truth, s.extra);
+    RootScore r = score(root, m);
+    std::printf("%s: strikes %d of %d within a frame, %d extra; root within %.2f cm, heading within %.2f°\n",
+                n.c_str(), s.matched, s.truth, s.extra, 100 * r.position, r.heading);
+    EXPECT_LE(r.position, 0.02) << n;
+    if (n != "kick") {
+      EXPECT_LE(r.heading, 3.0) << n;
+    }
     total.matched += s.matched, total.truth += s.truth, total.extra += s.extra;
   }
   EXPECT_GE(total.matched, 0.95 * total.truth);

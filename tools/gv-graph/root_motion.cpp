@@ -17,6 +17,9 @@ constexpr double kTrunkLow = 0.4, kTrunkHigh = 0.7;
 constexpr double kTrunkReach = 0.2 / 1.75;
 // The sole and, above it, the ankle: the toes lie ahead of the ankle whatever the foot is doing.
 constexpr double kSole = 0.03, kAnkleLow = 0.05, kAnkleHigh = 0.09;
+// From the walking speed on (m/s), the walking direction is where the root goes; up to the standing speed
+// (a root that shifts as the body sways or kicks), where the trunk faces.
+constexpr double kStandingSpeed = 0.1, kWalkingSpeed = 0.5;
 // A clip whose root travels this far (per metre of standing height) along its heading goes somewhere.
 constexpr double kTravel = 0.25 / 1.75;
 
@@ -104,6 +107,27 @@ void smooth_headings(std::vector<RootPose>& root, const std::vector<int>& window
   }
 }
 
+// Where the body goes is where it faces (people walk forwards), and the root's travel over a cycle has
+// no twist in it at all: at walking speed and above, the heading is the travel's direction over the
+// window; standing, the trunk's; in between, a mix of the two weighed by the speed.
+void follow_travel(std::vector<RootPose>& root, int window, double fps) {
+  const int n = static_cast<int>(root.size());
+  window = std::clamp(window, 1, n - 1);
+  if (n < 2) return;
+  std::vector<double> heading(root.size());
+  for (int f = 0; f < n; ++f) {
+    int first = std::clamp(f - window / 2, 0, n - 1 - window);
+    Eigen::Vector2d travel = (root[first + window].position - root[first].position).head<2>();
+    double speed = travel.norm() * fps / window;
+    double w = std::clamp((speed - kStandingSpeed) / (kWalkingSpeed - kStandingSpeed), 0.0, 1.0);
+    Eigen::Vector2d trunk(std::cos(root[f].heading), std::sin(root[f].heading));
+    Eigen::Vector2d mix = (1 - w) * trunk;
+    if (speed > 0) mix += w * travel / travel.norm();
+    heading[f] = root[f].heading + std::remainder(std::atan2(mix.y(), mix.x()) - root[f].heading, 2 * std::numbers::pi);
+  }
+  for (int f = 0; f < n; ++f) root[f].heading = heading[f];
+}
+
 } // namespace
 
 double body_height(const ClipSamples& clip) {
@@ -150,6 +174,7 @@ std::vector<RootPose> root_motion(const ClipSamples& clip, const std::vector<int
   double turns = std::round(root.front().heading / (2 * std::numbers::pi));
   for (RootPose& r : root) r.heading -= turns * 2 * std::numbers::pi;
   smooth_headings(root, windows);
+  follow_travel(root, windows.front(), clip.fps);
   return root;
 }
 
