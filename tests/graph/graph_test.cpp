@@ -159,18 +159,22 @@ TEST(Graph, CycleInsideALongerWalk) {
   }
 }
 
-// Idle (no strikes) and a kick as a one-shot move: the kick leaves and re-enters the idle; its root
-// stays within 2 cm (measured 1.27 cm) and its heading within 4° (measured 3.23°: the kicking leg and
-// the arms flung out turn the trunk's shape).
+// Idle (no strikes) and a kick as a one-shot move: the kick leaves and re-enters the idle. The idle's
+// root within 2 cm and heading within 3° (measured 0.05 cm, 1.30°); the kick's root within 2 cm (measured 1.27 cm) and heading
+// within 4° (measured 3.23°: the kicking leg and the arms flung out turn the trunk's shape).
 TEST(Graph, IdleAndKick) {
-  filmed("idle");
+  const synth::Motion& idle_truth = filmed("idle");
   const synth::Motion& kick = filmed("kick");
   MotionGraph g = graph_of({"idle", "kick"}, {"kick"});
   ASSERT_EQ(g.clips.size(), 1u);
   const MotionClip& idle = entry(g, "idle");
   EXPECT_TRUE(idle.measured.heel_strikes[0].empty());
   EXPECT_TRUE(idle.measured.heel_strikes[1].empty());
-  EXPECT_EQ(idle.measured.cycle_end - idle.measured.cycle_start + 1, filmed("idle").cycle);
+  EXPECT_EQ(idle.measured.cycle_end - idle.measured.cycle_start + 1, idle_truth.cycle);
+  RootScore standing = score(idle.root, idle_truth);
+  std::printf("idle: root within %.2f cm, heading within %.2f°\n", 100 * standing.position, standing.heading);
+  EXPECT_LE(standing.position, 0.02);
+  EXPECT_LE(standing.heading, 3.0);
   const MotionClip& k = entry(g, "kick");
   EXPECT_EQ(k.from, "idle");
   EXPECT_EQ(k.to, "idle");
