@@ -22,6 +22,7 @@ struct ScratchFolder {
     std::error_code ec;
     std::filesystem::remove_all(dir, ec);
   }
+  std::string operator/(const std::string& name) const { return (dir / name).string(); }
   ScratchFolder(const ScratchFolder&) = delete;
   ScratchFolder& operator=(const ScratchFolder&) = delete;
 };

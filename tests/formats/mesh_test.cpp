@@ -1,6 +1,8 @@
 #include "formats/mesh.h"
 
 #include "libshared/error.h"
+#include "libshared/read_text.h"
+#include "tests/scratch_dir.h"
 
 #include <gtest/gtest.h>
 
@@ -15,22 +17,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-struct TempDir {
-  fs::path path;
-  TempDir() {
-    path = fs::temp_directory_path() / ("gv-mesh-test-" + std::to_string(std::random_device{}()));
-    fs::create_directories(path);
-  }
-  ~TempDir() { fs::remove_all(path); }
-  std::string operator/(const std::string& name) const { return (path / name).string(); }
-};
-
-std::string bytes_of(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 void write_bytes(const std::string& path, const std::string& bytes) {
   std::ofstream(path, std::ios::binary) << bytes;
@@ -75,7 +61,7 @@ std::string error_of(const std::string& path) {
 } // namespace
 
 TEST(Mesh, RoundTripIsExact) {
-  TempDir dir;
+  gv::test::ScratchFolder dir("mesh-test");
   gv::Mesh mesh = quad_mesh();
   gv::write_mesh(mesh, dir / "a.ply");
   gv::MeshContents contents;
@@ -101,11 +87,11 @@ TEST(Mesh, RoundTripIsExact) {
     EXPECT_EQ(a, b);
   }
   gv::write_mesh(back, dir / "b.ply");
-  EXPECT_EQ(bytes_of(dir / "a.ply"), bytes_of(dir / "b.ply"));
+  EXPECT_EQ(gv::read_text(dir / "a.ply"), gv::read_text(dir / "b.ply"));
 }
 
 TEST(Mesh, WithoutColoursOrProperties) {
-  TempDir dir;
+  gv::test::ScratchFolder dir("mesh-test");
   gv::Mesh mesh;
   auto a = mesh.add_vertex({0, 0, 0}), b = mesh.add_vertex({1, 0, 0}), c = mesh.add_vertex({0, 1, 0});
   mesh.add_face(a, b, c);
@@ -122,9 +108,9 @@ TEST(Mesh, WithoutColoursOrProperties) {
 // An independent reading of the PLY spec (what MeshLab's and Blender's readers rely on): the magic, the
 // format line, element and property declarations, end_header, then exactly the promised body bytes.
 TEST(Mesh, FileFollowsThePlySpec) {
-  TempDir dir;
+  gv::test::ScratchFolder dir("mesh-test");
   gv::write_mesh(quad_mesh(), dir / "a.ply");
-  std::string bytes = bytes_of(dir / "a.ply");
+  std::string bytes = gv::read_text(dir / "a.ply");
   std::size_t end = bytes.find("end_header\n");
   ASSERT_NE(end, std::string::npos);
   std::istringstream header(bytes.substr(0, end));
@@ -161,7 +147,7 @@ TEST(Mesh, FileFollowsThePlySpec) {
 }
 
 TEST(Mesh, ReadsAsciiPolygonsAndFloatColours) {
-  TempDir dir;
+  gv::test::ScratchFolder dir("mesh-test");
   write_bytes(dir / "q.ply", "ply\nformat ascii 1.0\ncomment hand-made\nelement vertex 4\nproperty float x\n"
                              "property float y\nproperty float z\nproperty float red\nproperty float green\n"
                              "property float blue\nelement face 1\nproperty list uchar uint vertex_index\n"
@@ -175,7 +161,7 @@ TEST(Mesh, ReadsAsciiPolygonsAndFloatColours) {
 }
 
 TEST(Mesh, BadFilesGiveOneReason) {
-  TempDir dir;
+  gv::test::ScratchFolder dir("mesh-test");
   EXPECT_EQ(error_of(dir / "missing.ply"), "no such file");
   write_bytes(dir / "empty.ply", "");
   EXPECT_EQ(error_of(dir / "empty.ply"), "empty file");
@@ -211,9 +197,9 @@ TEST(Mesh, BadFilesGiveOneReason) {
 }
 
 TEST(Mesh, WriteIsAtomic) {
-  TempDir dir;
+  gv::test::ScratchFolder dir("mesh-test");
   EXPECT_THROW(gv::write_mesh(quad_mesh(), dir / "no/such/dir/a.ply"), std::exception);
-  EXPECT_TRUE(fs::is_empty(dir.path));
+  EXPECT_TRUE(fs::is_empty(dir.dir));
 }
 
 // The shared test meshes are OBJ; the slivers of person_mc_h10mm must survive reading.
@@ -230,7 +216,7 @@ TEST(Mesh, ReadsTheSharedObjMeshes) {
 }
 
 TEST(Mesh, ReadsObjAndOffExactly) {
-  TempDir dir;
+  gv::test::ScratchFolder dir("mesh-test");
   write_bytes(dir / "q.obj", "# quad\nv 0.1 0 0\nv 1 0 0\nv 1 1 0.123456789012345678\nv 0 1 0\nvt 0 0\nf 1/1 2/1 3/1 -1/1\n");
   gv::Mesh obj = gv::read_mesh(dir / "q.obj");
   EXPECT_EQ(obj.n_faces(), 2u);

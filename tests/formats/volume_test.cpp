@@ -1,6 +1,8 @@
 #include "formats/volume.h"
 
 #include "libshared/error.h"
+#include "libshared/read_text.h"
+#include "tests/scratch_dir.h"
 
 #include <openvdb/io/File.h>
 
@@ -10,29 +12,11 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
-#include <random>
-#include <sstream>
 
 namespace fs = std::filesystem;
 
 namespace {
 
-struct TempDir {
-  fs::path path;
-  TempDir() {
-    path = fs::temp_directory_path() / ("gv-volume-test-" + std::to_string(std::random_device{}()));
-    fs::create_directories(path);
-  }
-  ~TempDir() { fs::remove_all(path); }
-  std::string operator/(const std::string& name) const { return (path / name).string(); }
-};
-
-std::string bytes_of(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 void write_bytes(const std::string& path, const std::string& bytes) { std::ofstream(path, std::ios::binary) << bytes; }
 
@@ -96,7 +80,7 @@ void put_int64(std::string& bytes, std::size_t at, std::int64_t value) {
 } // namespace
 
 TEST(Volume, RoundTripAndStableBytes) {
-  TempDir dir;
+  gv::test::ScratchFolder dir("volume-test");
   gv::Volume volume = ball();
   gv::write_volume(volume, dir / "a.vdb");
   gv::Volume back = gv::read_volume(dir / "a.vdb");
@@ -118,7 +102,7 @@ TEST(Volume, RoundTripAndStableBytes) {
   EXPECT_EQ(occupancy.occupancy->transform(), volume.occupancy->transform());
 
   gv::write_volume(back, dir / "b.vdb");
-  EXPECT_EQ(bytes_of(dir / "a.vdb"), bytes_of(dir / "b.vdb"));
+  EXPECT_EQ(gv::read_text(dir / "a.vdb"), gv::read_text(dir / "b.vdb"));
 
   auto summary = gv::summarize_volume(dir / "a.vdb");
   ASSERT_EQ(summary.grids.size(), 2u);
@@ -132,7 +116,7 @@ TEST(Volume, RoundTripAndStableBytes) {
 }
 
 TEST(Volume, BadFiles) {
-  TempDir dir;
+  gv::test::ScratchFolder dir("volume-test");
   EXPECT_EQ(error_of(dir / "missing.vdb"), "no such file");
   write_bytes(dir / "empty.vdb", "");
   EXPECT_EQ(error_of(dir / "empty.vdb"), "empty file");
@@ -140,7 +124,7 @@ TEST(Volume, BadFiles) {
   EXPECT_EQ(error_of(dir / "mesh.vdb"), "not an OpenVDB file (it is a PLY file)");
 
   gv::write_volume(ball(), dir / "a.vdb");
-  std::string bytes = bytes_of(dir / "a.vdb");
+  std::string bytes = gv::read_text(dir / "a.vdb");
   for (std::size_t keep : {std::size_t(30), bytes.size() / 3, bytes.size() - 100}) {
     write_bytes(dir / "cut.vdb", bytes.substr(0, keep));
     EXPECT_NE(error_of(dir / "cut.vdb").find("truncated"), std::string::npos) << keep;
@@ -178,9 +162,9 @@ TEST(Volume, BadFiles) {
 // against the grid's extent first; each file here is refused in one line, by read_volume and by
 // summarize_volume alike.
 TEST(Volume, HostileTrees) {
-  TempDir dir;
+  gv::test::ScratchFolder dir("volume-test");
   gv::write_volume(ball(), dir / "a.vdb");
-  const std::string bytes = bytes_of(dir / "a.vdb");
+  const std::string bytes = gv::read_text(dir / "a.vdb");
   const GridOffsets occupancy = grid_offsets(bytes, "occupancy", "Tree_float_5_4_3");
   ASSERT_NE(occupancy.at, std::string::npos);
   // The first leaf's buffer: its value mask (64 bytes), the kind of its inactive values (all background
@@ -249,7 +233,7 @@ TEST(Volume, HostileTrees) {
   auto copy = shared->copyGrid();
   copy->setName("copy");
   openvdb::io::File(dir / "instance.vdb").write({shared, copy});
-  EXPECT_EQ(refusal("instance.vdb", bytes_of(dir / "instance.vdb")),
+  EXPECT_EQ(refusal("instance.vdb", gv::read_text(dir / "instance.vdb")),
             "grid \"copy\" is an instance of grid \"occupancy\", which gv does not read");
 
   // Grid types the walk does not know are refused by name.
@@ -264,7 +248,7 @@ TEST(Volume, HostileTrees) {
 // compressed arrays of that many) is then far smaller than its count, and must not be taken for damage;
 // a record of 48 to 127 leaves holds its mask array padded to 128 bytes.
 TEST(Volume, ManyLeaves) {
-  TempDir dir;
+  gv::test::ScratchFolder dir("volume-test");
   for (int side : {4, 13}) {
     const auto leaves = static_cast<std::uint32_t>(side * side * side);
     gv::Volume volume;
@@ -276,7 +260,7 @@ TEST(Volume, ManyLeaves) {
         for (int k = 0; k < side; ++k) occupancy.setValue(openvdb::Coord(8 * i, 8 * j, 8 * k), 1.0f);
     ASSERT_EQ(volume.occupancy->tree().leafCount(), leaves);
     gv::write_volume(volume, dir / "leaves.vdb");
-    const std::string bytes = bytes_of(dir / "leaves.vdb");
+    const std::string bytes = gv::read_text(dir / "leaves.vdb");
     const std::size_t record = bytes.find("__delayedload");
     ASSERT_NE(record, std::string::npos);
     std::uint32_t size = 0, count = 0, mask_chunk = 0, mask_bytes = 0;
@@ -296,7 +280,7 @@ TEST(Volume, ManyLeaves) {
 }
 
 TEST(Volume, WriteIsAtomic) {
-  TempDir dir;
+  gv::test::ScratchFolder dir("volume-test");
   EXPECT_THROW(gv::write_volume(ball(), dir / "no/such/dir/a.vdb"), std::exception);
-  EXPECT_TRUE(fs::is_empty(dir.path));
+  EXPECT_TRUE(fs::is_empty(dir.dir));
 }

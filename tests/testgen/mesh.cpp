@@ -13,15 +13,10 @@
 #include <stdexcept>
 
 namespace gv::testgen {
-namespace {
 
-using Vec = OpenMesh::Vec3d;
-
-// An icosahedron split `level` times 1-to-4, projected onto the sphere; the "sphere" property holds each
-// vertex's unit direction, so that the file carries a spherical embedding as gv-sphmap's would.
-Mesh icosphere(int level, Vec centre, double radius) {
+UnitIcosphere unit_icosphere(int level) {
   const double t = (1 + std::sqrt(5.0)) / 2;
-  std::vector<Vec> points = {{-1, t, 0}, {1, t, 0}, {-1, -t, 0}, {1, -t, 0}, {0, -1, t}, {0, 1, t},
+  std::vector<OpenMesh::Vec3d> points = {{-1, t, 0}, {1, t, 0}, {-1, -t, 0}, {1, -t, 0}, {0, -1, t}, {0, 1, t},
                              {0, -1, -t}, {0, 1, -t}, {t, 0, -1}, {t, 0, 1}, {-t, 0, -1}, {-t, 0, 1}};
   std::vector<std::array<int, 3>> faces = {{0, 11, 5}, {0, 5, 1},  {0, 1, 7},   {0, 7, 10}, {0, 10, 11},
                                            {1, 5, 9},  {5, 11, 4}, {11, 10, 2}, {10, 7, 6}, {7, 1, 8},
@@ -44,6 +39,17 @@ Mesh icosphere(int level, Vec centre, double radius) {
     }
     faces = finer;
   }
+  return {std::move(points), std::move(faces)};
+}
+
+namespace {
+
+using Vec = OpenMesh::Vec3d;
+
+// An icosahedron split `level` times 1-to-4, projected onto the sphere; the "sphere" property holds each
+// vertex's unit direction, so that the file carries a spherical embedding as gv-sphmap's would.
+Mesh icosphere(int level, Vec centre, double radius) {
+  const auto [points, faces] = unit_icosphere(level);
   Mesh mesh;
   OpenMesh::VPropHandleT<Vec> sphere;
   mesh.add_property(sphere, kSphereProperty);

@@ -1,5 +1,8 @@
 #pragma once
 // Registry of gv-testgen's generators; each source file registers its own with GV_TESTGEN.
+#include <OpenMesh/Core/Geometry/VectorT.hh>
+
+#include <array>
 #include <functional>
 #include <map>
 #include <string>
@@ -13,6 +16,13 @@ struct Kind {
 };
 
 std::map<std::string, Kind>& registry();
+
+// An icosahedron split `level` times 1-to-4, its vertices on the unit sphere (mesh.cpp).
+struct UnitIcosphere {
+  std::vector<OpenMesh::Vec3d> points;
+  std::vector<std::array<int, 3>> faces;
+};
+UnitIcosphere unit_icosphere(int level);
 
 struct Register {
   Register(const std::string& name, std::string usage, std::function<int(const std::vector<std::string>&)> run) {
