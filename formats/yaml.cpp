@@ -17,7 +17,6 @@ struct YamlDocument::Impl {
     yaml_node_type_t type;
     std::string text;       // a scalar's
     bool plain = false;     // a scalar without quotes: the only kind that may be a number
-    int line = 0;
     std::vector<int> items; // a sequence's items; a map's keys and values, alternately
   };
   std::vector<Node> nodes;  // the root first
@@ -68,7 +67,7 @@ YamlDocument::YamlDocument(const std::string& text, const std::string& file) : i
     const int line = int(ev.start_mark.line) + 1;
     auto add = [&](yaml_node_type_t type) {
       if (!open.empty()) impl_->nodes[size_t(open.back())].items.push_back(int(impl_->nodes.size()));
-      impl_->nodes.push_back({type, "", false, line, {}});
+      impl_->nodes.push_back({type, "", false, {}});
     };
     switch (ev.type) {
     case YAML_SCALAR_EVENT:
@@ -133,32 +132,31 @@ YamlNode YamlNode::operator[](size_t i) const {
 
 std::string YamlNode::text() const { return is_scalar() ? as_node(node_)->text : ""; }
 
-std::optional<long long> YamlNode::integer() const {
-  if (!is_scalar() || !as_node(node_)->plain) return {};
-  std::string_view s = as_node(node_)->text;
+namespace {
+
+// The whole of a plain scalar's text as a T (a leading '+' allowed), or nothing.
+template <class T> std::optional<T> parse_plain(const Node* n) {
+  if (!n || n->type != YAML_SCALAR_NODE || !n->plain) return {};
+  std::string_view s = n->text;
   if (!s.empty() && s[0] == '+') s.remove_prefix(1);
-  long long v = 0;
+  T v{};
   const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
   if (s.empty() || ec != std::errc() || end != s.data() + s.size()) return {};
   return v;
 }
+
+} // namespace
+
+std::optional<long long> YamlNode::integer() const { return parse_plain<long long>(as_node(node_)); }
 
 std::optional<double> YamlNode::number() const {
   if (!is_scalar() || !as_node(node_)->plain) return {};
-  std::string_view s = as_node(node_)->text;
   // YAML 1.1's special values, as OpenCV writes them.
-  for (const char* nan : {".nan", ".NaN", ".NAN"})
-    if (s == nan) return std::numeric_limits<double>::quiet_NaN();
-  std::string_view magnitude = s;
-  if (!s.empty() && (s[0] == '-' || s[0] == '+')) magnitude.remove_prefix(1);
+  const std::string_view s = as_node(node_)->text;
+  if (s == ".nan" || s == ".NaN" || s == ".NAN") return std::numeric_limits<double>::quiet_NaN();
+  const std::string_view magnitude = !s.empty() && (s[0] == '-' || s[0] == '+') ? s.substr(1) : s;
   if (magnitude == ".inf" || magnitude == ".Inf" || magnitude == ".INF") return s[0] == '-' ? -HUGE_VAL : HUGE_VAL;
-  if (!s.empty() && s[0] == '+') s.remove_prefix(1);
-  double v = 0;
-  const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
-  if (s.empty() || ec != std::errc() || end != s.data() + s.size()) return {};
-  return v;
+  return parse_plain<double>(as_node(node_));
 }
-
-int YamlNode::line() const { return node_ ? as_node(node_)->line : 0; }
 
 } // namespace gv

@@ -30,8 +30,6 @@ class YamlNode {
   std::string text() const;
   std::optional<long long> integer() const;
   std::optional<double> number() const;
-  // The line the node starts on, from 1.
-  int line() const;
 
  private:
   friend class YamlDocument;
