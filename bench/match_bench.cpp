@@ -7,7 +7,7 @@
 #include "bench/bench_rows.h"
 #include "formats/geometry_image.h"
 #include "tests/remesh/synth_frame.h"
-#include "tools/gv-match/match.h"
+#include "libshared/geometry_image_match.h"
 
 #include <Eigen/Geometry>
 #include <Eigen/SVD>

@@ -2,6 +2,7 @@ add_library(gv_shared STATIC
   atomic_output.cpp
   camera.cpp
   canonical_directions.cpp
+  floor_frame.cpp
   context.cpp
   error.cpp
   geometry_image_normals.cpp
@@ -35,3 +36,6 @@ gv_add_library(gv_raster SOURCES raster.cpp)
 gv_add_library(gv_camera_colour SOURCES camera_colour.cpp visibility.cpp LIBS gv_raster opencv_core)
 gv_add_library(gv_surface_view SOURCES surface_view.cpp LIBS gv_raster opencv_core)
 gv_add_library(gv_visual_hull SOURCES visual_hull.cpp LIBS opencv_core)
+# The paper's spherical matching (gv-match, gv-blend).
+gv_add_library(gv_match SOURCES geometry_image_match.cpp spherical_matching.cpp spherical_matching_index.cpp
+  LIBS gv_format_geometry_image)

@@ -8,7 +8,7 @@
 #include "libshared/error.h"
 #include "libshared/octahedral.h"
 #include "tests/remesh/synth_frame.h"
-#include "tools/gv-match/match.h"
+#include "libshared/geometry_image_match.h"
 
 #include <Eigen/Geometry>
 #include <gtest/gtest.h>

@@ -3,7 +3,7 @@
 // (floor_frame.h) with the area each stands for, so that every measure is a measure of the surface and
 // not of how its parameterization spreads pixels over it. No correspondence between frames is assumed:
 // the clips of a real capture are parameterized frame by frame.
-#include "tools/gv-graph/floor_frame.h"
+#include "libshared/floor_frame.h"
 
 #include <Eigen/Core>
 

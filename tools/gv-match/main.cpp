@@ -4,7 +4,7 @@
 #include "libshared/cli.h"
 #include "libshared/error.h"
 #include "libshared/stats.h"
-#include "tools/gv-match/match.h"
+#include "libshared/geometry_image_match.h"
 
 #include <optional>
 

@@ -1,4 +1,4 @@
-#include "tools/gv-match/target_index.h"
+#include "libshared/spherical_matching_index.h"
 
 #include <algorithm>
 #include <cmath>

@@ -1,11 +1,11 @@
-#include "tools/gv-match/spherical_matching.h"
+#include "libshared/spherical_matching.h"
 
 #include "libshared/canonical_directions.h"
 #include "libshared/octahedral_grid.h"
 #include "libshared/octahedral_subdivide.h"
 #include "libshared/parallel_for.h"
 #include "libshared/stats.h"
-#include "tools/gv-match/target_index.h"
+#include "libshared/spherical_matching_index.h"
 
 #include <Eigen/Geometry>
 #include <Eigen/SVD>

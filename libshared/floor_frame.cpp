@@ -1,8 +1,8 @@
-#include "tools/gv-graph/floor_frame.h"
+#include "libshared/floor_frame.h"
 
 #include <Eigen/Geometry>
 
-namespace gv::graph {
+namespace gv {
 
 FloorFrame FloorFrame::from_rig(const Eigen::Vector3d& up, double floor) {
   FloorFrame f;
@@ -19,4 +19,4 @@ Eigen::Vector3d FloorFrame::to_rig(const Eigen::Vector3d& floor_point) const {
   return rotation.transpose() * (floor_point + Eigen::Vector3d(0, 0, floor));
 }
 
-} // namespace gv::graph
+} // namespace gv

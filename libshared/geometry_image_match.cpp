@@ -1,4 +1,4 @@
-#include "tools/gv-match/match.h"
+#include "libshared/geometry_image_match.h"
 
 #include "libshared/canonical_directions.h"
 #include "libshared/error.h"

@@ -4,7 +4,7 @@
 // rotation gv-play's world_from_rig uses, so headings measured here are the headings the player turns by.
 #include <Eigen/Core>
 
-namespace gv::graph {
+namespace gv {
 
 struct FloorFrame {
   Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity(); // rig direction → floor-frame direction
@@ -17,4 +17,4 @@ struct FloorFrame {
   Eigen::Vector3d to_rig(const Eigen::Vector3d& floor_point) const;
 };
 
-} // namespace gv::graph
+} // namespace gv

@@ -1,5 +1,5 @@
 #pragma once
-// gv-match's stage on geometry images: SOURCE's surface resampled at TARGET's pixels through the spherical
+// Matching on geometry images (gv-match, gv-blend): SOURCE's surface resampled at TARGET's pixels through the spherical
 // matching of spherical_matching.h, so that pixel j of the result is the point of SOURCE matched to pixel
 // j of TARGET: positions, normals, colours and every further channel SOURCE carries, plus the
 // correspondence itself (S.X S.Y S.Z: the point of SOURCE's canonical sphere that pixel j came from) and,
@@ -7,7 +7,7 @@
 // match:flips) and which pair it was (match:source, match:target: fingerprints of the two images' positions).
 // Images of 255² (the paper's size) are matched on the 257² grid and resampled back.
 #include "formats/geometry_image.h"
-#include "tools/gv-match/spherical_matching.h"
+#include "libshared/spherical_matching.h"
 
 #include <string>
 
