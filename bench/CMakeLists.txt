@@ -22,3 +22,7 @@ target_link_libraries(match_bench PRIVATE gv_match gv_remesh gv_sphmap gv_synth 
 add_executable(match_picture match_picture.cpp)
 target_compile_options(match_picture PRIVATE ${GV_WARNINGS})
 target_link_libraries(match_picture PRIVATE gv_surface_view gv_format_geometry_image opencv_imgcodecs opencv_imgproc)
+# The measuring half of scripts/bench-blend: the seam figure of a blended graph.
+add_executable(blend_seams blend_seams.cpp)
+target_compile_options(blend_seams PRIVATE ${GV_WARNINGS})
+target_link_libraries(blend_seams PRIVATE gv_blend)

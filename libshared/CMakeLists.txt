@@ -39,3 +39,4 @@ gv_add_library(gv_visual_hull SOURCES visual_hull.cpp LIBS opencv_core)
 # The paper's spherical matching (gv-match, gv-blend).
 gv_add_library(gv_match SOURCES geometry_image_match.cpp spherical_matching.cpp spherical_matching_index.cpp
   LIBS gv_format_geometry_image)
+gv_add_library(gv_root_placement SOURCES root_placement.cpp LIBS gv_format_motion_graph)

@@ -29,23 +29,33 @@ inline SynthStudio synth_studio(std::uint64_t seed = 1, double grid_step = 0.03)
   return s;
 }
 
-// The N×N geometry image of one pose.
-inline GeometryImage synth_frame(const SynthStudio& studio, const synth::Pose& pose, int size) {
+// The N×N geometry image of one pose; `turn` rotates its spherical map (the same surface, another
+// parameterization, as two frames of a real capture have).
+inline GeometryImage synth_frame(const SynthStudio& studio, const synth::Pose& pose, int size,
+                                 const Eigen::Matrix3d& turn = Eigen::Matrix3d::Identity()) {
   Mesh posed = synth::pose_mesh(studio.actor, pose);
   OpenMesh::VPropHandleT<OpenMesh::Vec3d> handle;
   if (!posed.get_property_handle(handle, kSphereProperty)) posed.add_property(handle, kSphereProperty);
-  for (auto v : posed.vertices()) posed.property(handle, v) = studio.sphere[static_cast<std::size_t>(v.idx())];
+  for (auto v : posed.vertices()) {
+    const auto& d = studio.sphere[static_cast<std::size_t>(v.idx())];
+    const Eigen::Vector3d t = turn * Eigen::Vector3d(d[0], d[1], d[2]);
+    posed.property(handle, v) = OpenMesh::Vec3d(t.x(), t.y(), t.z());
+  }
   remesh::RemeshOptions options;
   options.size = size;
   return remesh::remesh(remesh::spherical_mesh(posed, "synth", true), options);
 }
 
-// Writes the motion's frames as the geometry video `path` (16 bits, 25 fps).
-inline void write_synth_clip(const SynthStudio& studio, const synth::Motion& motion, int size, const std::string& path) {
+// Writes the motion's frames as the geometry video `path` (16 bits, 25 fps). With `lap` > 0, the spherical
+// map of frame f is rotated by turn^(f / lap): each lap of a cycle parameterized in its own way.
+inline void write_synth_clip(const SynthStudio& studio, const synth::Motion& motion, int size, const std::string& path,
+                             int lap = 0, const Eigen::Matrix3d& turn = Eigen::Matrix3d::Identity()) {
   std::vector<GeometryImage> images;
   Eigen::Vector3d lo = Eigen::Vector3d::Constant(1e30), hi = -lo;
+  Eigen::Matrix3d turned = Eigen::Matrix3d::Identity();
   for (const synth::Pose& pose : motion.poses) {
-    images.push_back(synth_frame(studio, pose, size));
+    if (lap > 0 && !images.empty() && images.size() % static_cast<std::size_t>(lap) == 0) turned = turn * turned;
+    images.push_back(synth_frame(studio, pose, size, turned));
     for (const auto& p : images.back().position) {
       lo = lo.cwiseMin(p.cast<double>());
       hi = hi.cwiseMax(p.cast<double>());

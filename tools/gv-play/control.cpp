@@ -1,6 +1,7 @@
 #include "tools/gv-play/control.h"
 
 #include "libshared/error.h"
+#include "libshared/root_placement.h"
 
 #include <algorithm>
 #include <cmath>
@@ -10,22 +11,6 @@
 namespace gv {
 
 namespace {
-
-// A root pose as a placement on the floor: shift in x, y and turn about z (the height stays with the
-// geometry).
-Eigen::Isometry3d floor_pose(const RootPose& r) {
-  Eigen::Isometry3d p = Eigen::Isometry3d::Identity();
-  p.translate(Eigen::Vector3d(r.position.x(), r.position.y(), 0));
-  p.rotate(Eigen::AngleAxisd(r.heading, Eigen::Vector3d::UnitZ()));
-  return p;
-}
-
-// The root's own motion from frame f to the next; past the last frame, the last step repeated.
-Eigen::Isometry3d step_after(const MotionClip& c, int f) {
-  if (c.frames < 2) return Eigen::Isometry3d::Identity();
-  int a = std::min(f, c.frames - 2);
-  return floor_pose(c.root[a]).inverse() * floor_pose(c.root[a + 1]);
-}
 
 bool contains(const std::vector<int>& v, int x) { return std::find(v.begin(), v.end(), x) != v.end(); }
 
@@ -97,7 +82,7 @@ void GraphPlayback::turn(double radians) {
 void GraphPlayback::switch_to(int segment, int frame) {
   const MotionClip& from = current();
   const MotionClip& to = *segments_[segment];
-  placement_ = placement_ * floor_pose(from.root[frame_]) * step_after(from, frame_) *
+  placement_ = placement_ * floor_pose(from.root[frame_]) * step_after(from.root, frame_) *
                floor_pose(to.root[frame]).inverse();
   segment_ = segment;
   frame_ = frame;

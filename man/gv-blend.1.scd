@@ -1,0 +1,81 @@
+gv-blend(1)
+
+# NAME
+
+gv-blend - make a motion graph's cycles seamless and blend its transitions from matched geometry images
+
+# SYNOPSIS
+
+*gv-blend* _graph.json_ *-o* _blended.json_ [*--rig* _cameras.yaml_] [*--blend-frames* _N_] [*--method* match|pixel|cut] [*--ease* linear|smooth] [_options_]
+
+# DESCRIPTION
+
+*gv-blend* does §5 of Starck, Miller & Hilton's video-based characters on a motion graph found by
+*gv-graph*(1): it writes the geometry videos the graph plays, so that no cycle end and no transition
+shows a jump.
+
+*Cycles*: each cyclic clip is cut to the cycle *gv-graph* found (its _measured.cycle_), and its last
+_N_ frames are blended with the _N_ frames before its start, a cycle earlier, so that its last frame
+flows into its first. A clip that starts on its cycle blends its first frames with the frames after its
+end instead; a clip that is exactly one cycle has nothing to blend and is only copied.
+
+*Transitions*: the first _N_ frames of each transition are blended with the frames of the clip it
+leaves that would have followed its leave frame, and its last _N_ frames with the frames of the clip it
+enters before its enter frame (at most half the transition's frames each).
+
+Each blended frame mixes the frame shown with the frame of the other clip at the same moment, both with
+their root motion taken out: the other frame is put into correspondence with it by spherical matching
+(*gv-match*(1), with its defaults) and the two are mixed linearly at each pixel, with weights rising
+from the clip before the blend to the clip after it, _(j+1)/(N+1)_ at the _j_-th of _N_ frames. The
+root motion is mixed with the same weights, the other frame's root placed where the player would put it.
+
+The blended graph is written to _blended.json_, its videos into the folder beside it named after it
+(_graph.json_ → _graph/walk.avi_), in the inputs' size, rate and quantisation. Leave and enter frames are
+counted in the cut clips. Each video and the graph are written beside themselves and renamed into place;
+same inputs, same bytes, whatever *--threads*.
+
+# OPTIONS
+
+*-o, --output* _blended.json_
+	The blended motion graph to write.
+
+*--rig* _cameras.yaml_
+	The rig whose up axis and floor the clips stand on (default: z up, the floor at z = 0), as given to
+	*gv-graph*.
+
+*--blend-frames* _N_
+	Frames blended at each join, 1 to 50 (default 5, the paper's).
+
+*--method* match|pixel|cut
+	*match* (the default) blends matched frames; *pixel* mixes pixel _j_ with pixel _j_, without
+	matching; *cut* cuts the cycles and copies the transitions without blending. The last two are the
+	controls the seam figure is measured against.
+
+*--ease* linear|smooth
+	The weights over a blend: linear (the paper) or smoothstep.
+
+Common options: *-v*, *-q*, *--threads* _N_, *--stats* _FILE_, *--help*, *--version*.
+
+# EXIT STATUS
+
+*0*
+	Success.
+
+*1*
+	Bad input: a missing or damaged graph or video, a video that is not the size, rate or length the
+	graph gives, a transition that joins a clip that is not cyclic, a frame that cannot be matched. One
+	line _gv-blend: FILE: reason_ on stderr, and no graph written.
+
+*2*
+	Bad usage: an unknown or malformed option, no input, no *-o*.
+
+# EXAMPLES
+
+The character built by *scripts/character.mk*: the graph found in its clips, then blended:
+
+	gv-graph out/character/\*.avi --one-shot kick --rig capture/cameras.yaml -o out/character/clips.json
+	gv-blend out/character/clips.json --rig capture/cameras.yaml -o out/character/graph.json
+
+# SEE ALSO
+
+*gv-graph*(1), *gv-match*(1), *gv-play*(1), *gv-video*(1)

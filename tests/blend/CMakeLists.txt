@@ -1,0 +1,1 @@
+gv_add_unit_test(blend_test SOURCES blend_test.cpp LIBS gv_blend gv_graph gv_remesh gv_sphmap gv_synth gv_format_geometry_video)
