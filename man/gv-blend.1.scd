@@ -54,7 +54,20 @@ same inputs, same bytes, whatever *--threads*.
 *--ease* linear|smooth
 	The weights over a blend: linear (the paper) or smoothstep.
 
-Common options: *-v*, *-q*, *--threads* _N_, *--stats* _FILE_, *--help*, *--version*.
+*-q, --quiet*
+	No warnings and no progress line.
+
+*-v, --verbose*
+	A note with the number of clips and transitions blended.
+
+*--threads* _N_
+	Threads for the matching (0: one per core). The output does not depend on it.
+
+*--stats* _FILE_
+	Write, per clip and transition, its frames, its cycle and how many frames were blended, as JSON.
+
+*-h, --help*, *--version*
+	Show the usage or the version.
 
 # EXIT STATUS
 

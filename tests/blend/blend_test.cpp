@@ -168,6 +168,7 @@ TEST(Blend, SameBytesWhateverTheThreads) {
     std::ifstream in(path, std::ios::binary);
     return std::string(std::istreambuf_iterator<char>(in), {});
   };
+  const std::string many = matched();
   const std::string one = [&] {
     ScopedContext c([] { Context x = context(); x.threads = 1; return x; }());
     return blended(Method::match, "one-thread");
