@@ -183,7 +183,7 @@ MotionGraph blend_graph(const BlendOptions& o) {
     const Rig rig = read_rig(o.rig);
     floor = FloorFrame::from_rig(rig.up, rig.floor);
   }
-  const fs::path in_base = fs::absolute(o.input).parent_path();
+  const fs::path in_base = fs::path(o.input).parent_path(); // so that errors name the videos as the user would
   const fs::path out_json = fs::absolute(o.output).lexically_normal();
   const fs::path out_dir = out_json.parent_path() / out_json.stem();
   auto video_of = [&](const MotionClip& c) { return (in_base / c.video).lexically_normal().string(); };

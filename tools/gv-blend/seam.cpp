@@ -87,7 +87,7 @@ std::vector<Crossing> measure_seams(const std::string& graph_path, const std::st
     const Rig r = read_rig(rig);
     floor = FloorFrame::from_rig(r.up, r.floor);
   }
-  const fs::path base = fs::absolute(graph_path).parent_path();
+  const fs::path base = fs::path(graph_path).parent_path();
   std::map<std::string, Frames> frames;
   int N = 0;
   for (const auto* list : {&graph.clips, &graph.transitions})
