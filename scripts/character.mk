@@ -10,14 +10,17 @@
 #   OUT/M/F.sphere.ply              gv-sphmap     the mesh with its spherical embedding
 #   OUT/M/F.exr                     gv-remesh     the geometry image, coloured from the cameras
 # and per motion OUT/M.avi (gv-video encode), the motion's geometry video; `make graph` joins the videos into
-# OUT/graph.json (gv-graph: cycles, heel strikes, root motion and transitions found in the videos alone;
-# ONE_SHOT names the one-shot moves, the kick by default). Every file is a real target
+# OUT/clips.json (gv-graph: cycles, heel strikes, root motion and transitions found in the videos alone;
+# ONE_SHOT names the one-shot moves, the kick by default) and blends it into OUT/graph.json, whose videos are
+# OUT/graph/*.avi (gv-blend: each cycle cut and its loop blended, each transition's ends blended with the
+# clips it joins, from matched frames). Every file is a real target
 # with real prerequisites, so a changed image, mask or tool rebuilds only what depends on it, `make -j`
 # runs frames in parallel, and every intermediate stays for inspection. `make -k` builds every frame it
 # can when some fail; the motion of a failed frame gets no video.
 #
 # Knobs: THREADS (each tool's own threads, default 1 since make -j runs the frames in parallel),
-# KEY_FLAGS, HULL_FLAGS, PHOTOHULL_FLAGS, MC_FLAGS, SPHMAP_FLAGS, REMESH_FLAGS, VIDEO_FLAGS, GRAPH_FLAGS.
+# KEY_FLAGS, HULL_FLAGS, PHOTOHULL_FLAGS, MC_FLAGS, SPHMAP_FLAGS, REMESH_FLAGS, VIDEO_FLAGS, GRAPH_FLAGS,
+# BLEND_FLAGS (BLEND_THREADS: gv-blend's threads, default 0 = every core, as it runs alone at the end).
 SHELL := bash
 .SHELLFLAGS := -eu -o pipefail -c
 .DELETE_ON_ERROR:
@@ -48,7 +51,9 @@ SPHMAP := $(BIN)/gv-sphmap
 REMESH := $(BIN)/gv-remesh
 VIDEO := $(BIN)/gv-video
 GRAPH := $(BIN)/gv-graph
-$(foreach t,$(KEY) $(HULL) $(MC) $(SPHMAP) $(REMESH) $(VIDEO) $(GRAPH),$(if $(wildcard $(t)),,$(error character.mk: $(t) is not built: build it or name its folder with BIN=DIR)))
+BLEND := $(BIN)/gv-blend
+BLEND_THREADS ?= 0
+$(foreach t,$(KEY) $(HULL) $(MC) $(SPHMAP) $(REMESH) $(VIDEO) $(GRAPH) $(BLEND),$(if $(wildcard $(t)),,$(error character.mk: $(t) is not built: build it or name its folder with BIN=DIR)))
 # gv-mc colours its mesh from the cameras once it has --capture; the geometry image is coloured either way.
 MC_COLOUR := $(if $(shell $(MC) --help 2> /dev/null | grep -e --capture),--capture $(CAPTURE))
 RIG := $(CAPTURE)/cameras.yaml
@@ -121,5 +126,8 @@ $(OUT)/%.exr: $(OUT)/%.sphere.ply $$(call images,$$*) $(RIG) $(REMESH)
 $(OUT)/%.avi: $$(addsuffix .exr,$$(addprefix $(OUT)/$$*/,$$(call frames,$$*))) $(VIDEO)
 	$(VIDEO) encode $(VIDEO_FLAGS) --threads $(THREADS) $(filter %.exr,$^) -o $@
 
-$(OUT)/graph.json: $(videos) $(RIG) $(GRAPH)
+$(OUT)/clips.json: $(videos) $(RIG) $(GRAPH)
 	$(GRAPH) $(GRAPH_FLAGS) --threads $(THREADS) $(videos) --rig $(RIG) $(if $(ONE_SHOT),--one-shot $(subst $(space),$(comma),$(strip $(ONE_SHOT)))) -o $@
+
+$(OUT)/graph.json: $(OUT)/clips.json $(RIG) $(BLEND)
+	$(BLEND) $(BLEND_FLAGS) --threads $(BLEND_THREADS) $< --rig $(RIG) -o $@
