@@ -6,7 +6,7 @@ gv-blend - make a motion graph's cycles seamless and blend its transitions from 
 
 # SYNOPSIS
 
-*gv-blend* _graph.json_ *-o* _blended.json_ [*--rig* _cameras.yaml_] [*--blend-frames* _N_] [*--method* match|pixel|cut] [*--ease* linear|smooth] [_options_]
+*gv-blend* _graph.json_ *-o* _blended.json_ [*--rig* _cameras.yaml_] [*--blend-frames* _N_|auto] [*--method* match|pixel|cut] [*--ease* linear|smooth] [_options_]
 
 # DESCRIPTION
 
@@ -43,8 +43,12 @@ same inputs, same bytes, whatever *--threads*.
 	The rig whose up axis and floor the clips stand on (default: z up, the floor at z = 0), as given to
 	*gv-graph*.
 
-*--blend-frames* _N_
-	Frames blended at each join, 1 to 50 (default 5, the paper's).
+*--blend-frames* _N_|auto
+	Frames blended at each join, 1 to 50 (default 5, the paper's). *auto* chooses per join, the
+	farther apart the poses the longer (Wang & Bodenheimer 2004): a hard cut whose change is _r_ times
+	the clips' own motion around it (the seam figure of *scripts/bench-blend*), blended linearly over
+	_n_ frames, leaves steps of about 1 + (_r_ − 1)/(_n_ + 1) times the motion; _n_ is the fewest frames
+	that keep that within 1.1, from 2 to 25.
 
 *--method* match|pixel|cut
 	*match* (the default) blends matched frames; *pixel* mixes pixel _j_ with pixel _j_, without

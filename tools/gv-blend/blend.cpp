@@ -8,6 +8,7 @@
 #include "libshared/progress.h"
 #include "libshared/root_placement.h"
 #include "libshared/stats.h"
+#include "tools/gv-blend/seam.h"
 
 #include <algorithm>
 #include <cmath>
@@ -160,6 +161,30 @@ void blend_pairs(std::vector<Pair>& pairs, const BlendOptions& o) {
 
 int wrap(int f, int L) { return ((f % L) + L) % L; }
 
+// How far from seamless a hard cut from frame f of `a` to frame g of `b` is: the change between the two as
+// the player shows them, over the clips' own median change around it (up to 4 frame pairs on each side).
+double cut_ratio(const Clip& a, int f, const Clip& b, int g) {
+  auto step = [](const Clip& c, int k) {
+    return surface_change(c.local[static_cast<std::size_t>(k)], c.local[static_cast<std::size_t>(k) + 1], step_after(c.root, k));
+  };
+  std::vector<double> around;
+  for (int k = std::max(0, f - 4); k < f; ++k) around.push_back(step(a, k));
+  for (int k = g; k < std::min(static_cast<int>(b.local.size()) - 1, g + 4); ++k) around.push_back(step(b, k));
+  if (around.empty()) return 1;
+  std::nth_element(around.begin(), around.begin() + static_cast<std::ptrdiff_t>(around.size() / 2), around.end());
+  const double motion = around[around.size() / 2];
+  const double cut = surface_change(a.local[static_cast<std::size_t>(f)], b.local[static_cast<std::size_t>(g)], step_after(a.root, f));
+  return motion > 0 ? cut / motion : 1;
+}
+
+// --blend-frames auto (Wang & Bodenheimer 2004: the farther apart the poses, the longer the blend): a cut
+// `ratio` times the clips' own motion, blended linearly over n frames, spreads its excess over n + 1
+// steps, each then about 1 + (ratio − 1)/(n + 1) times the motion; n is the fewest frames that keep that
+// within 1.1, at least 2 and at most 25.
+int auto_length(double ratio) {
+  return std::clamp(static_cast<int>(std::ceil((ratio - 1) / 0.1)) - 1, 2, 25);
+}
+
 std::vector<int> reindexed(const std::vector<int>& frames, int start, int L) {
   std::vector<int> out;
   for (int f : frames) out.push_back(wrap(f - start, L));
@@ -176,7 +201,7 @@ double blend_weight(int j, int n, Ease ease) {
 }
 
 MotionGraph blend_graph(const BlendOptions& o) {
-  if (o.blend_frames < 1 || o.blend_frames > 50) throw UsageError("--blend-frames must be between 1 and 50");
+  if (o.blend_frames < 0 || o.blend_frames > 50) throw UsageError("--blend-frames must be auto or between 1 and 50");
   const MotionGraph graph = read_motion_graph(o.input);
   FloorFrame floor;
   if (!o.rig.empty()) {
@@ -208,7 +233,11 @@ MotionGraph blend_graph(const BlendOptions& o) {
   fs::create_directories(out_dir, ec);
   if (ec) throw Error(out_dir.string(), "cannot create: " + ec.message());
 
-  const int n = o.method == Method::cut ? 0 : o.blend_frames;
+  // The frames each join blends: none for a cut, --blend-frames, or (auto) as many as its cut needs.
+  auto frames_for = [&](const Clip& a, int f, const Clip& b, int g) {
+    if (o.method == Method::cut) return 0;
+    return o.blend_frames > 0 ? o.blend_frames : auto_length(cut_ratio(a, f, b, g));
+  };
   MotionGraph out;
   out.fps = graph.fps;
   std::map<std::string, Clip> cycles;
@@ -232,16 +261,17 @@ MotionGraph blend_graph(const BlendOptions& o) {
     const int L = e - s + 1;
     // The paper blends the last frames with those before the start; a clip that starts on its cycle has
     // only the frames after its end to give.
-    const int before = c.cyclic ? std::min(n, s) : 0, after = c.cyclic ? std::min(n, c.frames - 1 - e) : 0;
+    const int limit = o.blend_frames > 0 ? o.blend_frames : 25;
+    const int before = c.cyclic ? std::min(limit, s) : 0, after = c.cyclic ? std::min(limit, c.frames - 1 - e) : 0;
     const bool use_before = before >= after;
-    const int k = std::min(use_before ? before : after, L / 2);
-    Clip whole = load(path, c, use_before ? s - k : s, use_before ? e : e + k, floor);
+    Clip whole = load(path, c, use_before ? s - before : s, use_before ? e : e + after, floor);
     Clip cycle;
     cycle.path = path;
     cycle.first = s;
     const int offset = s - whole.first;
     cycle.local.assign(whole.local.begin() + offset, whole.local.begin() + offset + L);
     cycle.root.assign(whole.root.begin() + offset, whole.root.begin() + offset + L);
+    const int k = std::min({use_before ? before : after, L / 2, c.cyclic ? frames_for(cycle, L - 1, cycle, 0) : 0});
     // One lap of the cycle: the placement that takes frame start to where the frame after end goes.
     const Eigen::Isometry3d one_lap = pose_after(cycle.root) * pose_of(cycle.root.front()).inverse();
     std::vector<Pair> pairs;
@@ -292,11 +322,12 @@ MotionGraph blend_graph(const BlendOptions& o) {
     const int a = wrap(t.leave[0] - cycle_start[t.from], static_cast<int>(A.root.size()));
     const int b = wrap(t.enter[0] - cycle_start[t.to], static_cast<int>(B.root.size()));
     Clip X = load(path, t, 0, t.frames - 1, floor);
-    const int m = t.frames, k = std::min(n, m / 2);
+    const int m = t.frames;
     std::vector<Pair> pairs;
     // A[a + 1] is where X[0] plays; X's frames from 0 on are blended with A's from a + 1 on.
     const Eigen::Isometry3d into_x = pose_of(X.root.front()) * lap(A, a + 1).pose.inverse();
-    for (int j = 0; j < k; ++j) {
+    const int k_in = std::min(m / 2, frames_for(A, a, X, 0));
+    for (int j = 0, k = k_in; j < k; ++j) {
       const Lap l = lap(A, a + 1 + j);
       pairs.push_back({&X, j, &X.local[static_cast<std::size_t>(j)], frame_name(X, j), &A.local[static_cast<std::size_t>(l.frame)],
                        frame_name(A, l.frame), root_of(into_x * l.pose, A.root[static_cast<std::size_t>(l.frame)].position.z()),
@@ -304,7 +335,8 @@ MotionGraph blend_graph(const BlendOptions& o) {
     }
     // B[b] plays after X's last frame, where X[m] would; X's last frames are blended with B's before b.
     const Eigen::Isometry3d from_b = pose_after(X.root) * lap(B, b).pose.inverse();
-    for (int j = 0; j < k; ++j) {
+    const int k_out = std::min(m / 2, frames_for(X, m - 1, B, b));
+    for (int j = 0, k = k_out; j < k; ++j) {
       const Lap l = lap(B, b - k + j);
       const int x = m - k + j;
       pairs.push_back({&X, x, &X.local[static_cast<std::size_t>(x)], frame_name(X, x), &B.local[static_cast<std::size_t>(l.frame)],
@@ -312,7 +344,7 @@ MotionGraph blend_graph(const BlendOptions& o) {
                        blend_weight(j, k, o.ease)});
     }
     blend_pairs(pairs, o);
-    stats()["blend"][t.name] = {{"frames", m}, {"blended", k}};
+    stats()["blend"][t.name] = {{"frames", m}, {"blended", {k_in, k_out}}};
     MotionClip made = entry_for(t, X);
     made.leave = {a};
     made.enter = {b};

@@ -20,7 +20,7 @@ struct BlendOptions {
   std::string input;         // graph.json from gv-graph
   std::string output;        // the blended graph.json
   std::string rig;           // cameras.yaml for up and floor; empty: z up, floor z = 0
-  int blend_frames = 5;      // per join; fewer where a clip has fewer to give
+  int blend_frames = 5;      // per join (0: auto, as many as the join's cut needs); fewer where a clip has fewer to give
   Method method = Method::match;
   Ease ease = Ease::linear;
   match::MatchOptions match;

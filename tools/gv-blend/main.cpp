@@ -14,7 +14,10 @@ int main(int argc, char** argv) {
   app.add_option("GRAPH", o.input, "The motion graph found by gv-graph (graph.json)")->required();
   app.add_option("-o,--output", o.output, "The blended graph to write; its videos go to the folder named after it")->required();
   app.add_option("--rig", o.rig, "cameras.yaml whose up axis and floor the clips stand on (default: z up, floor 0)");
-  app.add_option("--blend-frames", o.blend_frames, "Frames blended at each join (the paper's 5)")->capture_default_str();
+  app.add_option("--blend-frames", o.blend_frames,
+                 "Frames blended at each join (the paper's 5), or auto: per join, as many as its hard cut needs")
+      ->transform(CLI::Transformer(std::map<std::string, std::string>{{"auto", "0"}}))
+      ->check(CLI::Range(0, 50))->capture_default_str();
   const std::map<std::string, gv::blend::Method> methods{
       {"match", gv::blend::Method::match}, {"pixel", gv::blend::Method::pixel}, {"cut", gv::blend::Method::cut}};
   app.add_option("--method", o.method,

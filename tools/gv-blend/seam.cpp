@@ -76,8 +76,8 @@ Surface placed(const Surface& s, const Eigen::Isometry3d& t) {
 
 } // namespace
 
-double surface_change(const GeometryImage& a, const GeometryImage& b) {
-  return change(as_surface(a), as_surface(b), octahedral_faces(a.size));
+double surface_change(const GeometryImage& a, const GeometryImage& b, const Eigen::Isometry3d& b_to_a) {
+  return change(as_surface(a), placed(as_surface(b), b_to_a), octahedral_faces(a.size));
 }
 
 std::vector<Crossing> measure_seams(const std::string& graph_path, const std::string& rig) {

@@ -7,14 +7,17 @@
 // their parameterizations; 1 is a crossing no one sees.
 #include "formats/geometry_image.h"
 
+#include <Eigen/Geometry>
+
 #include <string>
 #include <vector>
 
 namespace gv::blend {
 
-// The change between two surfaces of one size: the 99th percentile of the distances from each one's
-// pixels to the other's triangles.
-double surface_change(const GeometryImage& a, const GeometryImage& b);
+// The change between two surfaces of one size, b moved by `b_to_a` first: the 99th percentile of the
+// distances from each one's pixels to the other's triangles.
+double surface_change(const GeometryImage& a, const GeometryImage& b,
+                      const Eigen::Isometry3d& b_to_a = Eigen::Isometry3d::Identity());
 
 struct Crossing {
   std::string name;     // "walk: end → start", "walk → walk-jog", "walk-jog → jog"
