@@ -82,9 +82,10 @@ std::vector<GeometryImage> frames(const std::string& graph_path, const MotionCli
   return out;
 }
 
-std::map<std::string, Crossing> seams(const std::string& graph_path) {
+// The seam figure, each crossing's motion measured on the cut's frames (the captured ones).
+std::map<std::string, Crossing> seams(const std::string& graph_path, const std::string& cut) {
   std::map<std::string, Crossing> out;
-  for (const Crossing& c : measure_seams(graph_path, "")) out[c.name] = c;
+  for (const Crossing& c : measure_seams(graph_path, "", cut)) out[c.name] = c;
   return out;
 }
 
@@ -124,9 +125,10 @@ TEST(Blend, EveryFrameKeepsItsSeams) {
 // The frames before the blend are the input's own; the blended frames lie on the surface the truth has
 // there (the same pose a cycle later, turned on the sphere), which a pixel-by-pixel blend tears apart.
 TEST(Blend, MatchedBlendKeepsTheSurfacePixelBlendDoesNot) {
-  const auto match = seams(matched());
-  const auto pixel = seams(blended(Method::pixel, "pixel"));
-  const auto cut = seams(blended(Method::cut, "cut"));
+  const std::string cut_path = blended(Method::cut, "cut");
+  const auto match = seams(matched(), cut_path);
+  const auto pixel = seams(blended(Method::pixel, "pixel"), cut_path);
+  const auto cut = seams(cut_path, cut_path);
   const Crossing &m = match.at("walk: end → start"), &p = pixel.at("walk: end → start"), &c = cut.at("walk: end → start");
   std::printf("walk loop: matched %.3f, pixel %.3f, cut %.3f (change %.1f / %.1f / %.1f mm)\n", m.ratio(), p.ratio(), c.ratio(),
               m.change * 1000, p.change * 1000, c.change * 1000);
@@ -206,7 +208,7 @@ TEST(Blend, RefusesWhatCannotBeBlended) {
   fs::remove(dir / "jog.avi");
   EXPECT_NE(reason(g).find("jog.avi"), std::string::npos) << reason(g);
   EXPECT_FALSE(fs::exists(o.output));
-  o.blend_frames = 0;
+  o.blend_frames = 51;
   EXPECT_THROW(blend_graph(o), UsageError);
 }
 

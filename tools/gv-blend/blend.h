@@ -23,7 +23,13 @@ struct BlendOptions {
   int blend_frames = 5;      // per join (0: auto, as many as the join's cut needs); fewer where a clip has fewer to give
   Method method = Method::match;
   Ease ease = Ease::linear;
-  match::MatchOptions match;
+  // The frames blended have their roots taken out, so their positions compare as they are: the matching
+  // keeps them instead of comparing each surface about its centroid, which moves with the pose.
+  match::MatchOptions match = [] {
+    match::MatchOptions m;
+    m.keep_centroids = true;
+    return m;
+  }();
 };
 
 // The weight of the clip joined at the j-th of n blended frames, rising from the frame shown before the

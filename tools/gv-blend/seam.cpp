@@ -3,6 +3,7 @@
 #include "formats/geometry_video.h"
 #include "formats/motion_graph.h"
 #include "formats/rig.h"
+#include "libshared/error.h"
 #include "libshared/floor_frame.h"
 #include "libshared/octahedral.h"
 #include "libshared/parallel_for.h"
@@ -80,22 +81,37 @@ double surface_change(const GeometryImage& a, const GeometryImage& b, const Eige
   return change(as_surface(a), placed(as_surface(b), b_to_a), octahedral_faces(a.size));
 }
 
-std::vector<Crossing> measure_seams(const std::string& graph_path, const std::string& rig) {
+std::vector<Crossing> measure_seams(const std::string& graph_path, const std::string& rig, const std::string& reference) {
   const MotionGraph graph = read_motion_graph(graph_path);
+  const std::string reference_path = reference.empty() ? graph_path : reference;
+  const MotionGraph motion_graph = read_motion_graph(reference_path);
   FloorFrame floor;
   if (!rig.empty()) {
     const Rig r = read_rig(rig);
     floor = FloorFrame::from_rig(r.up, r.floor);
   }
-  const fs::path base = fs::path(graph_path).parent_path();
-  std::map<std::string, Frames> frames;
-  int N = 0;
-  for (const auto* list : {&graph.clips, &graph.transitions})
-    for (const MotionClip& c : *list) {
-      const std::string path = (base / c.video).lexically_normal().string();
-      frames.emplace(c.name, read_frames(path, c, floor));
-      N = read_geometry_video_header(path).size;
+  auto read_all = [&](const MotionGraph& g, const std::string& path_of_graph, std::map<std::string, Frames>& into) {
+    const fs::path base = fs::path(path_of_graph).parent_path();
+    int N = 0;
+    for (const auto* list : {&g.clips, &g.transitions})
+      for (const MotionClip& c : *list) {
+        const std::string path = (base / c.video).lexically_normal().string();
+        into.emplace(c.name, read_frames(path, c, floor));
+        N = read_geometry_video_header(path).size;
+      }
+    return N;
+  };
+  std::map<std::string, Frames> frames, reference_frames;
+  const int N = read_all(graph, graph_path, frames);
+  if (!reference.empty()) {
+    read_all(motion_graph, reference_path, reference_frames);
+    for (const auto& [name, f] : frames) {
+      auto r = reference_frames.find(name);
+      if (r == reference_frames.end() || r->second.surface.size() != f.surface.size() || r->second.surface.front().rows() != f.surface.front().rows())
+        throw Error(reference_path, "not a graph of the same clips and frames as " + graph_path + " (" + name + ")");
     }
+  }
+  const std::map<std::string, Frames>& moving = reference.empty() ? frames : reference_frames;
   const Eigen::MatrixX3i F = octahedral_faces(N);
 
   // One crossing: frame f of `a`, then frame g of `b` placed where the player puts it.
@@ -103,13 +119,17 @@ std::vector<Crossing> measure_seams(const std::string& graph_path, const std::st
     std::string name;
     const Frames *a, *b;
     int f, g;
+    const Frames *a_motion, *b_motion;
   };
   std::vector<Job> jobs;
   for (const MotionClip& c : graph.clips)
-    if (c.cyclic) jobs.push_back({c.name + ": end → start", &frames.at(c.name), &frames.at(c.name), c.frames - 1, 0});
+    if (c.cyclic)
+      jobs.push_back({c.name + ": end → start", &frames.at(c.name), &frames.at(c.name), c.frames - 1, 0, &moving.at(c.name), &moving.at(c.name)});
   for (const MotionClip& t : graph.transitions) {
-    for (int l : t.leave) jobs.push_back({t.from + " → " + t.name, &frames.at(t.from), &frames.at(t.name), l, 0});
-    for (int e : t.enter) jobs.push_back({t.name + " → " + t.to, &frames.at(t.name), &frames.at(t.to), t.frames - 1, e});
+    for (int l : t.leave)
+      jobs.push_back({t.from + " → " + t.name, &frames.at(t.from), &frames.at(t.name), l, 0, &moving.at(t.from), &moving.at(t.name)});
+    for (int e : t.enter)
+      jobs.push_back({t.name + " → " + t.to, &frames.at(t.name), &frames.at(t.to), t.frames - 1, e, &moving.at(t.name), &moving.at(t.to)});
   }
   std::vector<Crossing> out(jobs.size());
   parallel_for(jobs.size(), [&](std::size_t i) {
@@ -120,11 +140,12 @@ std::vector<Crossing> measure_seams(const std::string& graph_path, const std::st
     out[i].change = change(j.a->surface[static_cast<std::size_t>(j.f)], placed(j.b->surface[static_cast<std::size_t>(j.g)], where), F);
     // The clips' own changes around it: up to 4 frame pairs before it in `a`, up to 4 after it in `b`.
     std::vector<double> around;
+    const auto &a = j.a_motion->surface, &b = j.b_motion->surface;
     for (int k = std::max(0, j.f - 4); k < j.f; ++k)
-      around.push_back(change(j.a->surface[static_cast<std::size_t>(k)], j.a->surface[static_cast<std::size_t>(k) + 1], F));
-    const int last = static_cast<int>(j.b->surface.size()) - 1;
+      around.push_back(change(a[static_cast<std::size_t>(k)], a[static_cast<std::size_t>(k) + 1], F));
+    const int last = static_cast<int>(b.size()) - 1;
     for (int k = j.g; k < std::min(last, j.g + 4); ++k)
-      around.push_back(change(j.b->surface[static_cast<std::size_t>(k)], j.b->surface[static_cast<std::size_t>(k) + 1], F));
+      around.push_back(change(b[static_cast<std::size_t>(k)], b[static_cast<std::size_t>(k) + 1], F));
     if (!around.empty()) {
       auto mid = around.begin() + static_cast<std::ptrdiff_t>(around.size() / 2);
       std::nth_element(around.begin(), mid, around.end());

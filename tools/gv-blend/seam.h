@@ -27,7 +27,9 @@ struct Crossing {
 };
 
 // Reads the graph and its videos; `rig` (cameras.yaml, or empty for z up) gives the floor the roots are on.
-// Throws gv::Error naming the file at fault.
-std::vector<Crossing> measure_seams(const std::string& graph, const std::string& rig);
+// The clips' own motion is measured on `reference` when given: a graph of the same clips, frames and
+// crossings (gv-blend --method cut's), so that blends compared with one another are measured against one
+// motion, the captured one, not against the frames they blended. Throws gv::Error naming the file at fault.
+std::vector<Crossing> measure_seams(const std::string& graph, const std::string& rig, const std::string& reference = "");
 
 } // namespace gv::blend
