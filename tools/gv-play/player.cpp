@@ -213,6 +213,14 @@ void dry_run(const Session& s, GraphPlayback& playback, Script& script, Trace& t
   trace.finish();
 }
 
+// What the orbit camera looks at: the root on the ground, at the height of the clip's middle. Following
+// the root, not the middle of the clip's bounds, keeps the camera still at a switch between clips (the
+// bounds of two clips have different middles) and moving with the character within one.
+Eigen::Vector3d orbit_target(const Session& s, const GraphPlayback& playback) {
+  const Eigen::Vector3d root = playback.root().position;
+  return {root.x(), root.y(), (playback.placement() * s.content.segments[playback.segment()].bounds.center()).z()};
+}
+
 // The input's state at the start: the orbit around the character, the c key's cameras.
 Input start_input(const Session& s, const PlayOptions& o, const GraphPlayback& playback) {
   Input input;
@@ -225,7 +233,7 @@ Input start_input(const Session& s, const PlayOptions& o, const GraphPlayback& p
                                  : s.rig->index(s.camera->rig.cameras[s.camera->index].name, o.rig);
   input.follow = !s.content.single_video;
   const Eigen::AlignedBox3d& bounds = s.content.segments[playback.segment()].bounds;
-  input.orbit.target = playback.placement() * bounds.center();
+  input.orbit.target = orbit_target(s, playback);
   input.orbit.distance = o.distance > 0 ? o.distance : std::max(2.0, 2.2 * bounds.sizes().maxCoeff());
   return input;
 }
@@ -233,8 +241,7 @@ Input start_input(const Session& s, const PlayOptions& o, const GraphPlayback& p
 // What the renderer draws for the playback's frame, seen as the input asks; `fps` for the status line.
 Frame compose_frame(const Session& s, const PlayOptions& o, const GraphPlayback& playback, Input& input, double fps) {
   const MotionClip& clip = playback.current();
-  Eigen::Vector3d centre = playback.placement() * s.content.segments[playback.segment()].bounds.center();
-  if (input.follow) input.orbit.target = centre;
+  if (input.follow) input.orbit.target = orbit_target(s, playback);
   ViewMatrices view = input.camera >= 0 ? camera_view(s.rig->cameras[input.camera], 0.05, 200)
                                         : orbit_view(input.orbit, s.width, s.height, 0.05, 200);
   if (input.camera >= 0) view.view = view.view * s.world.inverse().matrix();
@@ -249,6 +256,7 @@ Frame compose_frame(const Session& s, const PlayOptions& o, const GraphPlayback&
   if (s.fixed_lod >= 0) {
     f.lod = s.fixed_lod;
   } else {
+    const Eigen::Vector3d centre = playback.placement() * s.content.segments[f.segment].bounds.center();
     double depth = std::max(0.05, -(view.view * centre.homogeneous()).z());
     double pixels = s.content.segments[f.segment].bounds.sizes().z() * view.projection(1, 1) / depth * s.height / 2;
     f.lod = automatic_lod(s.levels, pixels);
