@@ -26,3 +26,7 @@ target_link_libraries(match_picture PRIVATE gv_surface_view gv_format_geometry_i
 add_executable(blend_seams blend_seams.cpp)
 target_compile_options(blend_seams PRIVATE ${GV_WARNINGS})
 target_link_libraries(blend_seams PRIVATE gv_blend)
+# And its foot skating where the clips join.
+add_executable(blend_skating blend_skating.cpp)
+target_compile_options(blend_skating PRIVATE ${GV_WARNINGS})
+target_link_libraries(blend_skating PRIVATE gv_graph gv_root_placement)
