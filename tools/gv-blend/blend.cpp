@@ -142,13 +142,19 @@ struct Pair {
 
 std::string frame_name(const Clip& c, int f) { return c.path + " frame " + std::to_string(c.first + f); }
 
-void blend_pairs(std::vector<Pair>& pairs, const BlendOptions& o) {
+// Blends the pairs and returns what each match found, for --stats.
+nlohmann::json blend_pairs(std::vector<Pair>& pairs, const BlendOptions& o) {
   Progress progress("blend", pairs.size());
   std::vector<GeometryImage> blended(pairs.size());
+  nlohmann::json matches = nlohmann::json::array();
   // The pairs one after another: each match is itself spread over the threads.
   for (std::size_t i = 0; i < pairs.size(); ++i) {
     const Pair& p = pairs[i];
-    blended[i] = blend_frames(*p.target, p.target_name, *p.source, p.source_name, p.w, o.method, o.match);
+    match::MatchReport report;
+    blended[i] = blend_frames(*p.target, p.target_name, *p.source, p.source_name, p.w, o.method, o.match, &report);
+    if (o.method == Method::match)
+      matches.push_back({{"frame", p.index}, {"source", p.source_name}, {"weight", p.w}, {"energy", report.energy},
+                         {"flips", report.flips}});
     progress.step();
   }
   for (std::size_t i = 0; i < pairs.size(); ++i) {
@@ -157,6 +163,7 @@ void blend_pairs(std::vector<Pair>& pairs, const BlendOptions& o) {
     r = mix(r, p.source_root, p.w);
     p.out->local[static_cast<std::size_t>(p.index)] = std::move(blended[i]);
   }
+  return matches;
 }
 
 int wrap(int f, int L) { return ((f % L) + L) % L; }
@@ -284,8 +291,9 @@ MotionGraph blend_graph(const BlendOptions& o) {
       pairs.push_back({&cycle, t, &cycle.local[static_cast<std::size_t>(t)], frame_name(cycle, t),
                        &whole.local[static_cast<std::size_t>(f)], frame_name(whole, f), root_of(placed, sr.position.z()), w});
     }
-    blend_pairs(pairs, o);
-    stats()["blend"][c.name] = {{"frames", L}, {"cycle", {s, e}}, {"blended", k}, {"blended_with", use_before ? "before" : "after"}};
+    const nlohmann::json matches = blend_pairs(pairs, o);
+    stats()["blend"][c.name] = {{"frames", L}, {"cycle", {s, e}}, {"blended", k}, {"blended_with", use_before ? "before" : "after"},
+                                {"matches", matches}};
     MotionClip made = entry_for(c, cycle);
     made.leave = reindexed(c.leave, s, L);
     made.enter = reindexed(c.enter, s, L);
@@ -343,8 +351,8 @@ MotionGraph blend_graph(const BlendOptions& o) {
                        frame_name(B, l.frame), root_of(from_b * l.pose, B.root[static_cast<std::size_t>(l.frame)].position.z()),
                        blend_weight(j, k, o.ease)});
     }
-    blend_pairs(pairs, o);
-    stats()["blend"][t.name] = {{"frames", m}, {"blended", {k_in, k_out}}};
+    const nlohmann::json matches = blend_pairs(pairs, o);
+    stats()["blend"][t.name] = {{"frames", m}, {"blended", {k_in, k_out}}, {"matches", matches}};
     MotionClip made = entry_for(t, X);
     made.leave = {a};
     made.enter = {b};

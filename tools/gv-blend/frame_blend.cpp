@@ -6,13 +6,14 @@
 namespace gv::blend {
 
 GeometryImage blend_frames(const GeometryImage& target, const std::string& target_name, const GeometryImage& source,
-                           const std::string& source_name, double w, Method method, const match::MatchOptions& options) {
+                           const std::string& source_name, double w, Method method, const match::MatchOptions& options,
+                           match::MatchReport* report) {
   if (source.size != target.size)
     throw Error(source_name, std::to_string(source.size) + "² frames, not " + std::to_string(target.size) + "² as " + target_name);
   GeometryImage matched;
   if (method == Method::match) {
-    match::MatchReport report;
-    matched = match::match_images({source, source_name}, {target, target_name}, options, report);
+    match::MatchReport own;
+    matched = match::match_images({source, source_name}, {target, target_name}, options, report ? *report : own);
   }
   const GeometryImage& other = method == Method::match ? matched : source;
   GeometryImage out;

@@ -14,8 +14,10 @@ namespace gv::blend {
 enum class Method { match, pixel, cut };
 
 // (1 − w)·target + w·source at the target's pixels: positions, normals (renormalised) and colours; the
-// result carries no further channels. `w` in [0, 1]. Errors name target_name or source_name.
+// result carries no further channels. `w` in [0, 1]. `report`, when given, receives the match's. Errors
+// name target_name or source_name.
 GeometryImage blend_frames(const GeometryImage& target, const std::string& target_name, const GeometryImage& source,
-                           const std::string& source_name, double w, Method method, const match::MatchOptions& options);
+                           const std::string& source_name, double w, Method method, const match::MatchOptions& options,
+                           match::MatchReport* report = nullptr);
 
 } // namespace gv::blend
