@@ -212,6 +212,11 @@ GeometryVideoHeader open_video(const std::string& path, Demuxer& demuxer) {
   AVDictionaryEntry* comment = av_dict_get(demuxer.format->metadata, "comment", nullptr, 0);
   if (!comment) throw Error(path, "not a gv geometry video (no comment tag with its header)");
   GeometryVideoHeader h = parse_header(comment->value, path);
+  for (const char* key : {"software", "encoder", "ISFT"}) // as libavformat versions name ISFT
+    if (AVDictionaryEntry* software = av_dict_get(demuxer.format->metadata, key, nullptr, 0)) {
+      h.provenance = software->value;
+      break;
+    }
   const std::uintmax_t memory = std::uintmax_t(h.size) * h.size * frame_bytes_per_pixel;
   if (memory > memory_floor && memory / compression_limit > std::filesystem::file_size(path, ec))
     throw Error(path, "frames of " + std::to_string(h.size) + "×" + std::to_string(h.size) + " would take " +
@@ -329,6 +334,9 @@ GeometryVideoWriter::GeometryVideoWriter(const std::string& path, const Geometry
     throw Error(path, "cannot make an AVI: " + av_message(e));
   s.format->flags |= AVFMT_FLAG_BITEXACT;
   av_dict_set(&s.format->metadata, "comment", header_json(header).c_str(), 0);
+  // RIFF ISFT by its own name: libavformat drops an "encoder" tag from bit-exact files (ffprobe shows the
+  // tag as "software").
+  av_dict_set(&s.format->metadata, "ISFT", provenance().c_str(), 0);
   AVPixelFormat formats[2] = {header.bits == 16 ? AV_PIX_FMT_GBRP16LE : AV_PIX_FMT_BGR0, AV_PIX_FMT_BGR0};
   for (int k = 0; k < 2; ++k) {
     s.encoder[k] = open_encoder(formats[k], header, path);

@@ -28,6 +28,7 @@ struct GeometryVideoHeader {
   Eigen::Vector3d step = Eigen::Vector3d::Zero();   // position of value q is origin + q·step
   std::string units = "m";
   bool colour = true;  // false: the images had no colour, the colour stream is black
+  std::string provenance; // what made the file (the AVI's software tag, ISFT); the writer writes its run's
 };
 
 // The quantisation of a clip whose positions all lie in [lo, hi]: 16 bits over the box, or (paper)

@@ -1,6 +1,7 @@
 #include "formats/motion_graph.h"
 
 #include "libshared/atomic_output.h"
+#include "libshared/context.h"
 #include "libshared/error.h"
 
 #include <nlohmann/json.hpp>
@@ -195,6 +196,10 @@ MotionGraph read_motion_graph(const std::string& path) {
   if (in.integer(j, "", "version") != 1) in.fail("version", "only version 1 is known");
 
   MotionGraph graph;
+  if (j.contains("provenance")) {
+    if (!j["provenance"].is_string()) in.fail("provenance", "expected a string");
+    graph.provenance = j["provenance"].get<std::string>();
+  }
   graph.fps = in.number(j, "", "fps");
   if (graph.fps <= 0) in.fail("fps", "must be positive");
   const json& clips = in.member(j, "", "clips");
@@ -225,6 +230,7 @@ void write_motion_graph(const MotionGraph& graph, const std::string& path) {
   json j;
   j["format"] = "gv-motion-graph";
   j["version"] = 1;
+  j["provenance"] = provenance();
   j["fps"] = graph.fps;
   j["clips"] = json::array();
   for (const MotionClip& c : graph.clips) {

@@ -4,7 +4,7 @@
 // its geometry video (a path relative to the JSON file), its root motion per frame and the frames where
 // it may be left or entered.
 //
-//   { "format": "gv-motion-graph", "version": 1, "fps": 25,
+//   { "format": "gv-motion-graph", "version": 1, "provenance": "gv-graph 0.1.0 …", "fps": 25,
 //     "clips": [ { "name": "walk", "video": "walk.avi", "frames": 25, "cyclic": true,
 //                  "root": [[x, y, z, heading], ...],   // one per frame, clip coordinates, radians
 //                  "leave": [0, 12], "enter": [0, 12] } ],
@@ -57,6 +57,7 @@ struct MotionClip {
 
 struct MotionGraph {
   double fps = 25;
+  std::string provenance;  // what made the file ("provenance", optional); the writer writes its run's
   std::vector<MotionClip> clips;
   std::vector<MotionClip> transitions;
   // The clip with this name, or nullptr.

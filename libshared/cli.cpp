@@ -47,8 +47,20 @@ int Cli::run(int argc, char** argv, const std::function<int()>& body) {
   // cleans up after, instead of killing the process with a partial temporary file left behind.
   std::signal(SIGXFSZ, SIG_IGN);
   Context c = context();
+  // What made a file, without the options that cannot change what is written (threads, verbosity, the
+  // stats file), so that a file's bytes are the same whatever they were.
   c.provenance = c.tool + " " GV_VERSION;
-  for (int i = 1; i < argc; ++i) c.provenance += std::string(" ") + argv[i];
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a == "--threads" || a == "--stats") {
+      ++i;
+      continue;
+    }
+    if (a.rfind("--threads=", 0) == 0 || a.rfind("--stats=", 0) == 0 || a == "-v" || a == "--verbose" || a == "-q" ||
+        a == "--quiet")
+      continue;
+    c.provenance += " " + a;
+  }
   set_context(c);
   try {
     app_.parse(argc, argv);

@@ -32,8 +32,12 @@ TEST(Cli, ErrorIsOneLineWithToolAndFile) {
   EXPECT_EQ(testing::internal::GetCapturedStderr(), "gv-test: in.ply: truncated\n");
 }
 
-TEST(Cli, ProvenanceHasArgumentsButNoTime) {
+// The options that cannot change what is written stay out of it, so that files are the same bytes
+// whatever the thread count.
+TEST(Cli, ProvenanceHasArgumentsButNoTimeNorThreads) {
   run({"gv-test", "x", "--threads", "2"}, [] { return 0; });
-  EXPECT_EQ(gv::provenance(), "gv-test 0.1.0 x --threads 2");
+  EXPECT_EQ(gv::provenance(), "gv-test 0.1.0 x");
   EXPECT_EQ(gv::context().threads, 2u);
+  run({"gv-test", "-v", "x", "--threads=3", "--stats", "s.json", "-q"}, [] { return 0; });
+  EXPECT_EQ(gv::provenance(), "gv-test 0.1.0 x");
 }

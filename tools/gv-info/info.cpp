@@ -162,6 +162,7 @@ Json describe_geometry_video(const std::string& path) {
   std::error_code ec;
   auto bytes = fs::file_size(path, ec);
   if (!ec && h.frames > 0) d["bytes_per_frame"] = static_cast<double>(bytes) / h.frames;
+  if (!h.provenance.empty()) d["provenance"] = h.provenance;
   return d;
 }
 
@@ -177,6 +178,7 @@ Json describe_motion_graph(const std::string& path) {
   for (auto& t : g.transitions)
     transitions[t.name] = {{"video", t.video}, {"frames", t.frames}, {"from", t.from}, {"to", t.to}};
   d["transition"] = transitions;
+  if (!g.provenance.empty()) d["provenance"] = g.provenance;
   return d;
 }
 
