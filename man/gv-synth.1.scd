@@ -6,7 +6,7 @@ gv-synth - film a synthetic actor in a virtual blue-screen studio, with ground t
 
 # SYNOPSIS
 
-*gv-synth* -o _DIR_ [*--cameras* _N_] [*--size* _W_x_H_] [*--frames* _N_] [*--motions* _LIST_] [*--seed* _N_] [*--distortion* _K1_] [*--force*] [_options_]
+*gv-synth* -o _DIR_ [*--cameras* _N_] [*--size* _W_x_H_] [*--frames* _N_] [*--motions* _LIST_] [*--seed* _N_] [*--performance* exact|varied] [*--distortion* _K1_] [*--force*] [_options_]
 
 # DESCRIPTION
 
@@ -31,9 +31,22 @@ DIR/truth/<motion>/motion.json                root and heading per frame, heels,
 DIR/truth/synth.json                          the settings and the actor's proportions
 ```
 
-The motions are *idle*, *walk* and *jog* (cyclic: one exact cycle, the frame after the last is the
-first again with the root moved on by cycle_displacement), *kick*, and the transitions *idle-walk*,
+The motions are *idle*, *walk* and *jog* (cyclic), *kick*, and the transitions *idle-walk*,
 *walk-idle*, *walk-jog* and *jog-walk*. The root travels along +x; the actor faces +x.
+
+By default the actor performs them exactly: a cyclic clip is one exact cycle (the frame after the last
+is the first again with the root moved on by cycle_displacement), and a transition starts on its
+cycle's phase and pose, so clips join with no blending. With *--performance varied* the actor performs
+as a real one does, so that clips join only once matched and blended: a cyclic clip holds three
+cycles, starting anywhere in the cycle; the pace swells smoothly over two cycles, so that successive
+cycles, measured between the strikes of a heel, differ by a frame or two; the stride and the swings of
+the trunk, arms and knees swell by a few percent out of step with the cycle, so that no pose repeats;
+a transition or the kick starts 3 to 8 frames into the motion it leaves and holds a slightly different
+posture; and the foot rolls heel to toe, so that at each heel strike the heel is on the floor. The
+truth is the take's: the heel strikes are the frames each heel lands, root and heels are per frame,
+and cycle and cycle_displacement are the motion's mean ones. Three cycles of walk or jog travel
+further than the capture volume is long (about 4.2 m and 5.3 m), so their first and last frames leave
+the views of the cameras at either end.
 
 The tree is written beside _DIR_ and renamed onto it when complete. An existing _DIR_ is replaced only
 when it is empty or holds the same capture (the same *truth/synth.json*), or with *--force*.
@@ -50,14 +63,18 @@ when it is empty or holds the same capture (the same *truth/synth.json*), or wit
 	Image size (default 720x576, PAL).
 
 *--frames* _N_
-	Frames per motion; 0 (the default) films each motion's natural length: one cycle, or the whole
-	kick or transition.
+	Frames per motion; 0 (the default) films each motion's natural length: one cycle (three with
+	*--performance varied*), or the whole kick or transition.
 
 *--motions* _LIST_
 	Comma-separated motions to film (default: all eight).
 
 *--seed* _N_
 	Chooses the actor's proportions, clothes and colours and the motions' timing (default 1).
+
+*--performance* exact|varied
+	How the actor performs the motions (default exact, above). The choice is recorded in
+	*truth/synth.json* when it is varied.
 
 *--distortion* _K1_
 	Radial distortion coefficient k1 of every camera (default 0).
@@ -96,6 +113,10 @@ The default capture, all motions, 10 cameras at 720×576:
 A tiny capture for a test:
 
 	gv-synth -o tiny --cameras 3 --size 96x72 --frames 3 --motions walk
+
+The motions as an actor would give them, whose clips must be matched and blended to join:
+
+	gv-synth -o varied --performance varied
 
 Key it and compare with the truth:
 

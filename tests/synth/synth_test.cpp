@@ -109,3 +109,182 @@ TEST(Synth, MaskMatchesImage) {
       }
   EXPECT_LT(blue, person / 10);
 }
+
+namespace {
+
+// The posed skin's vertices, less the pelvis: the body's own shape and motion, wherever it has travelled.
+std::vector<Eigen::Vector3d> body(const Actor& a, const Pose& p) {
+  gv::Mesh m = pose_mesh(a, p);
+  std::vector<Eigen::Vector3d> v;
+  for (auto h : m.vertices()) {
+    auto q = m.point(h);
+    v.push_back(Eigen::Vector3d(q[0], q[1], q[2]) - p.root);
+  }
+  return v;
+}
+
+double farthest(const std::vector<Eigen::Vector3d>& a, const std::vector<Eigen::Vector3d>& b) {
+  double d = 0;
+  for (std::size_t i = 0; i < a.size(); ++i) d = std::max(d, (a[i] - b[i]).norm());
+  return d;
+}
+
+double rms(const std::vector<Eigen::Vector3d>& a, const std::vector<Eigen::Vector3d>& b) {
+  double s = 0;
+  for (std::size_t i = 0; i < a.size(); ++i) s += (a[i] - b[i]).squaredNorm();
+  return std::sqrt(s / double(a.size()));
+}
+
+double median(std::vector<double> v) {
+  std::nth_element(v.begin(), v.begin() + std::ptrdiff_t(v.size() / 2), v.end());
+  return v[v.size() / 2];
+}
+
+// The worst frame-to-frame change of the skin (all of it, root travel too: a jump of the root between
+// cycles is a jump) over the median of the 8 changes around it.
+double worst_change(const Actor& a, const std::vector<Pose>& poses) {
+  std::vector<std::vector<Eigen::Vector3d>> skins;
+  for (const auto& p : poses) {
+    gv::Mesh m = pose_mesh(a, p);
+    skins.emplace_back();
+    for (auto h : m.vertices()) skins.back().push_back(Eigen::Vector3d(m.point(h)[0], m.point(h)[1], m.point(h)[2]));
+  }
+  std::vector<double> change;
+  for (std::size_t f = 0; f + 1 < skins.size(); ++f) change.push_back(rms(skins[f + 1], skins[f]));
+  double worst = 0;
+  for (std::size_t f = 4; f + 4 < change.size(); ++f) {
+    std::vector<double> around;
+    for (std::size_t g = f - 4; g <= f + 4; ++g)
+      if (g != f) around.push_back(change[g]);
+    worst = std::max(worst, change[f] / median(around));
+  }
+  return worst;
+}
+
+} // namespace
+
+// A varied walk and jog: three cycles, each cycle (strike to strike of one heel) a frame or two
+// longer or shorter than the one before, never the same pose a cycle on yet never far from it, smooth
+// all through (a control with one jump between cycles shows what a jump measures), and the heel on the
+// floor at every true strike. Measured (seed 1), a cycle on being the frame one strike-to-strike cycle
+// of the left heel on, or the nearer of the frames either side of it: walk, cycle 26, 78 frames, cycles
+// 25 27 (left) and 26 26 (right), a cycle on the farthest vertex 12.0–65.4 mm away and the skin 24.4 mm
+// rms at most; jog, cycle 17, 51 frames, cycles 17 17 and 18 16, 22.2–53.8 mm, 22.4 mm rms; the worst
+// frame-to-frame change 1.05× and 1.08× the median of the 8 around it.
+TEST(Synth, VariedCyclesDifferEachTimeAndStaySmooth) {
+  for (const char* name : {"walk", "jog"}) {
+    Motion m = make_motion(actor(), name, 1, 0, Performance::varied);
+    const int n = int(m.poses.size());
+    EXPECT_EQ(n, 3 * m.cycle) << name;
+    // Successive cycles from the true strikes.
+    bool differ = false;
+    std::string lengths;
+    for (int side = 0; side < 2; ++side) {
+      const auto& s = m.heel_strikes[std::size_t(side)];
+      ASSERT_GE(s.size(), 2u) << name;
+      for (std::size_t k = 1; k < s.size(); ++k) {
+        int length = s[k] - s[k - 1];
+        lengths += " " + std::to_string(length);
+        EXPECT_LE(std::abs(length - m.cycle), 2) << name;
+        if (k >= 2) {
+          int before = s[k - 1] - s[k - 2];
+          EXPECT_LE(std::abs(length - before), 2) << name;
+          differ |= length != before;
+        }
+      }
+      lengths += side == 0 ? " |" : "";
+    }
+    EXPECT_TRUE(differ) << name << ": cycles" << lengths;
+    // A cycle on (the left heel's next strike), the nearest frame within one is never the same pose,
+    // nor far from it: its farthest vertex is more than a millimetre away, the skin within a few cm.
+    const auto& s = m.heel_strikes[0];
+    double apart = 1e9, off = 0, off_farthest = 0;
+    for (int f = s[0]; f < s[1]; f += 2) {
+      auto here = body(actor(), m.poses[std::size_t(f)]);
+      double best_rms = 1e9, best_farthest = 1e9;
+      for (int g = f + s[1] - s[0] - 1; g <= f + s[1] - s[0] + 1; ++g) {
+        if (g >= n) continue;
+        auto there = body(actor(), m.poses[std::size_t(g)]);
+        best_rms = std::min(best_rms, rms(here, there));
+        best_farthest = std::min(best_farthest, farthest(here, there));
+      }
+      apart = std::min(apart, best_farthest);
+      off = std::max(off, best_rms);
+      off_farthest = std::max(off_farthest, best_farthest);
+    }
+    double smooth = worst_change(actor(), m.poses);
+    std::printf("%s: cycle %d, %d frames, cycles%s; a cycle on: farthest vertex %.1f..%.1f mm, rms up to %.1f mm; "
+                "worst change %.2f × the median around it\n", name, m.cycle, n, lengths.c_str(), 1000 * apart,
+                1000 * off_farthest, 1000 * off, smooth);
+    EXPECT_GT(apart, 0.001) << name;
+    EXPECT_LT(off, 0.03) << name;
+    EXPECT_LT(smooth, 1.5) << name;
+    // The control: the same clip cut from its first cycle's strike back to a frame half a cycle on.
+    std::vector<Pose> cut(m.poses.begin(), m.poses.begin() + s[1]);
+    cut.insert(cut.end(), m.poses.begin() + s[0] + m.cycle / 2, m.poses.end());
+    EXPECT_GT(worst_change(actor(), cut), 1.5) << name;
+    // Every true strike has the heel on the floor.
+    for (int side = 0; side < 2; ++side)
+      for (int f : m.heel_strikes[std::size_t(side)])
+        EXPECT_LT(heel(actor(), m.poses[std::size_t(f)], side).z(), 0.004) << name << " frame " << f;
+  }
+}
+
+// Every varied motion too is one closed genus-0 surface a frame, limbs clear of the body, feet on the
+// floor, and each of its true strikes has the heel on the floor: within 3 mm in the gaits (the test
+// above), within 7 mm as the kicking foot comes down flat on the idle's stance (measured 6.2 mm).
+TEST(Synth, VariedMotionsStayGenusZeroWithHeelsDownAtStrikes) {
+  for (const auto& name : motion_names()) {
+    Motion m = make_motion(actor(), name, 1, 0, Performance::varied);
+    for (std::size_t f = 0; f < m.poses.size(); f += 5) {
+      gv::Mesh posed = pose_mesh(actor(), m.poses[f]);
+      EXPECT_TRUE(gv::mesh_topology(posed).sphere_like()) << name << " frame " << f;
+      EXPECT_GT(limb_clearance(actor(), posed), 0.03) << name << " frame " << f;
+      double lowest = 1e9;
+      for (auto v : posed.vertices()) lowest = std::min(lowest, posed.point(v)[2]);
+      EXPECT_LT(std::abs(lowest), name.find("jog") != std::string::npos ? 0.04 : 0.01) << name << " frame " << f;
+    }
+    for (int side = 0; side < 2; ++side)
+      for (int f : m.heel_strikes[std::size_t(side)])
+        EXPECT_LT(heel(actor(), m.poses[std::size_t(f)], side).z(), 0.007) << name << " frame " << f;
+  }
+}
+
+// A varied transition or kick begins off the pose of the clip it leaves: its first frame is no frame of
+// that clip's, exact or varied, while an exact one begins on the exact clip's first frame. Measured (the
+// farthest vertex, at the nearest frame): exact 0.0 mm for all five; varied, from the varied clip,
+// idle-walk 15.4, walk-idle 24.4, walk-jog 19.1, jog-walk 23.3, kick 15.4 mm (from the exact clip 10.3,
+// 48.0, 47.9, 69.8, 22.0 mm).
+TEST(Synth, VariedTransitionsBeginOffTheCycle) {
+  const std::vector<std::pair<std::string, std::string>> leaves = {
+      {"idle-walk", "idle"}, {"walk-idle", "walk"}, {"walk-jog", "walk"}, {"jog-walk", "jog"}, {"kick", "idle"}};
+  for (const auto& [name, from] : leaves) {
+    auto nearest = [&](Performance p, const Motion& cycle) {
+      auto first = body(actor(), make_motion(actor(), name, 1, 1, p).poses[0]);
+      double best = 1e9;
+      for (const Pose& pose : cycle.poses) best = std::min(best, farthest(first, body(actor(), pose)));
+      return best;
+    };
+    Motion exact = make_motion(actor(), from, 1), varied = make_motion(actor(), from, 1, 0, Performance::varied);
+    double on = nearest(Performance::exact, exact), off_exact = nearest(Performance::varied, exact),
+           off_varied = nearest(Performance::varied, varied);
+    std::printf("%s from %s: exact %.1f mm, varied %.1f mm from the exact clip, %.1f mm from the varied one\n",
+                name.c_str(), from.c_str(), 1000 * on, 1000 * off_exact, 1000 * off_varied);
+    EXPECT_GT(std::min(off_exact, off_varied), 0.01) << name;
+  }
+}
+
+// The same seed gives the same varied take to the bit; another seed another take.
+TEST(Synth, VariedTakesRepeat) {
+  Motion a = make_motion(actor(), "walk-jog", 1, 0, Performance::varied);
+  Motion b = make_motion(actor(), "walk-jog", 1, 0, Performance::varied);
+  Motion c = make_motion(actor(), "walk-jog", 2, 0, Performance::varied);
+  ASSERT_EQ(a.poses.size(), b.poses.size());
+  for (std::size_t f = 0; f < a.poses.size(); ++f) {
+    EXPECT_EQ(a.poses[f].root, b.poses[f].root);
+    EXPECT_EQ(a.poses[f].hem, b.poses[f].hem);
+    for (int bone = 0; bone < kBoneCount; ++bone) EXPECT_EQ(a.poses[f].rotation[bone], b.poses[f].rotation[bone]);
+  }
+  EXPECT_EQ(a.heel_strikes, b.heel_strikes);
+  EXPECT_NE(a.poses[5].root, c.poses[5].root);
+}

@@ -2,6 +2,7 @@ gv_add_library(gv_synth SOURCES
   actor.cpp
   marching_tetrahedra.cpp
   motion.cpp
+  performance.cpp
   pose.cpp
   render.cpp
   studio.cpp

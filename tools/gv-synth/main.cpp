@@ -28,15 +28,19 @@ std::string motion_list() {
 int main(int argc, char** argv) {
   gv::Cli cli("gv-synth", "Film a synthetic actor in a virtual blue-screen studio: a capture tree with ground truth.");
   gv::synth::SynthOptions o;
-  std::string size = "720x576";
+  std::string size = "720x576", performance = "exact";
   auto& app = cli.app();
   app.add_option("-o,--output", o.output, "Capture folder to write")->required();
   app.add_option("--cameras", o.cameras, "Number of cameras")->capture_default_str();
   app.add_option("--size", size, "Image size WIDTHxHEIGHT")->capture_default_str();
-  app.add_option("--frames", o.frames, "Frames per motion (0: one cycle, or the whole motion)")->capture_default_str();
+  app.add_option("--frames", o.frames, "Frames per motion (0: one cycle, three if varied, or the whole motion)")->capture_default_str();
   app.add_option("--motions", o.motions, "Motions to film, comma-separated: " + motion_list() + " (default: all)")
       ->delimiter(',');
   app.add_option("--seed", o.seed, "Actor, clothes and timing")->capture_default_str();
+  app.add_option("--performance", performance,
+                 "exact: whole cycles that join with no blending; varied: as an actor would, each cycle different")
+      ->check(CLI::IsMember({"exact", "varied"}))
+      ->capture_default_str();
   app.add_option("--distortion", o.distortion, "Radial distortion k1 of every camera")->capture_default_str();
   app.add_option("--grid-step", o.grid_step, "Sample spacing of the actor's skin, metres")->capture_default_str();
   app.add_option("--supersampling", o.supersampling, "Samples per pixel along each axis (antialiasing)")
@@ -44,6 +48,7 @@ int main(int argc, char** argv) {
   app.add_flag("--force", o.force, "Replace the output folder even if it holds another capture");
   return cli.run(argc, argv, [&] {
     parse_size(size, o);
+    o.performance = gv::synth::parse_performance(performance);
     gv::synth::synthesize(o);
     return 0;
   });

@@ -94,8 +94,8 @@ Timing make_timing(const Actor& actor, std::uint64_t seed) {
   return t;
 }
 
-Angles idle(const Timing& T, double t) {
-  double p = kTau * t / T.idle, g = T.gain;
+Angles idle(const Timing& T, double t, const Swing& w) {
+  double p = kTau * t / T.idle, g = T.gain * w.trunk;
   Angles a;
   a.sway = 0.012 * g * std::sin(p);
   a.tilt = -0.02 * g * std::sin(p);
@@ -107,17 +107,34 @@ Angles idle(const Timing& T, double t) {
     a.hip[s] = 0.03 + 0.02 * side * std::sin(p);
     a.knee[s] = 0.06 + 0.04 * side * std::sin(p);
     a.ankle[s] = 0.03;
-    a.shoulder[s] = 0.05 * g * std::sin(p + side);
+    a.shoulder[s] = 0.05 * w.arms * g * std::sin(p + side);
     a.elbow[s] = 0.15 + 0.05 * std::sin(2 * p + side);
   }
   return a;
 }
 
+// The pitch of a foot over the floor (toes up positive) as its leg goes round a cycle of the gait, for
+// a foot that rolls heel to toe. A leg's knee lifts it off the floor for half the cycle and sets it down
+// at leg phase 0.3 + π/2, just as the other leg's knee starts to lift. The foot comes down toes up, so
+// that its heel, 0.07 behind the ankle, is then lower than the other foot's flat sole and takes the
+// body's weight; it is flat soon after and stays flat until its own knee lifts it, so that the heel
+// stays down through the stance and no toe pushes the body off it; in the air it turns toes up again.
+double foot_pitch(double p) {
+  const double strike = 0.25, flat = 0.45, ready = kTau - 0.5;
+  const double q = std::fmod(std::fmod(p - 0.3 - M_PI / 2, kTau) + kTau, kTau);
+  if (q < flat) return strike * (1 - smoothstep(q / flat));
+  if (q < M_PI) return 0;
+  if (q < ready) return strike * smoothstep((q - M_PI) / (ready - M_PI));
+  return strike;
+}
+
 // A gait whose stance foot stays put: the hip's swing covers the ground the root travels in a step.
 Angles gait(const Timing& T, double phase, double speed, double cycle, double knee_lift, double arm, double elbow,
-            double lean) {
-  double stride = speed * cycle / (kTau * T.leg_length);
-  double g = T.gain;
+            double lean, const Swing& w) {
+  double stride = speed * w.stride * cycle / (kTau * T.leg_length);
+  double g = T.gain * w.trunk;
+  knee_lift *= w.knees;
+  arm *= w.arms;
   Angles a;
   a.sway = 0.02 * std::sin(kTau * phase);
   a.surge = 0.01 * std::sin(2 * kTau * phase);
@@ -130,25 +147,28 @@ Angles gait(const Timing& T, double phase, double speed, double cycle, double kn
     double swing = std::max(0.0, std::cos(p - 0.3));
     a.hip[s] = 0.05 + stride * std::sin(p) + 0.2 * knee_lift * swing * swing;
     a.knee[s] = 0.1 + knee_lift * swing * swing;
-    a.ankle[s] = 0.2 * std::cos(p);
+    a.ankle[s] = w.heel_first ? foot_pitch(p) - a.hip[s] + a.knee[s] : 0.2 * std::cos(p);
     a.shoulder[s] = -arm * g * std::sin(p);
     a.elbow[s] = elbow + 0.15 * std::max(0.0, -std::sin(p));
   }
   return a;
 }
 
-Angles walk(const Timing& T, double phase) {
-  return gait(T, phase, T.walk_speed, T.walk, 0.6, 0.3, 0.3, 0.04);
+Angles walk(const Timing& T, double phase, const Swing& w) {
+  return gait(T, phase, T.walk_speed, T.walk, 0.6, 0.3, 0.3, 0.04, w);
 }
-Angles jog(const Timing& T, double phase) { return gait(T, phase, T.jog_speed, T.jog, 1.05, 0.45, 1.2, 0.12); }
+Angles jog(const Timing& T, double phase, const Swing& w) {
+  return gait(T, phase, T.jog_speed, T.jog, 1.05, 0.45, 1.2, 0.12, w);
+}
 
-Angles kick(const Timing& T, double t) {
-  Angles a = idle(T, t);
+// t is the kick's own time, from its start; the idle under it has been going on for `lead` frames more.
+Angles kick(const Timing& T, double t, double lead, const Swing& w) {
+  Angles a = idle(T, t + lead, w);
   double u = std::clamp(t / T.kick, 0.0, 1.0);
   double windup = pulse(u, 0.1, 0.32, 0.45), strike = pulse(u, 0.38, 0.55, 0.85), stance = pulse(u, 0.0, 0.25, 0.95);
   a.sway += 0.04 * stance;
   a.lean += -0.12 * strike;
-  a.hip[1] += -0.35 * windup + 1.15 * T.gain * strike;
+  a.hip[1] += -0.35 * windup + 1.15 * T.gain * w.knees * strike;
   a.knee[1] += 1.1 * windup + 0.2 * pulse(u, 0.55, 0.7, 0.9);
   a.ankle[1] += -0.3 * strike;
   a.shoulder[1] += -0.4 * strike;
@@ -167,22 +187,57 @@ struct Sample {
 
 double jog_lift(double phase) { return 0.03 * (0.5 - 0.5 * std::cos(2 * kTau * phase)); }
 
-std::function<Sample(double)> motion_function(const std::string& name, const Timing& T) {
-  const double L = T.transition;
-  if (name == "idle") return [=](double t) { return Sample{idle(T, t), 0, 0}; };
-  if (name == "walk") return [=](double t) { return Sample{walk(T, t / T.walk), T.walk_speed * t, 0}; };
+// The posture a take holds, over whatever the motion's angles are.
+Angles held(Angles a, const Take& k) {
+  a.lean += k.lean;
+  a.head_yaw += k.head_yaw;
+  for (double& e : a.elbow) e += k.elbow;
+  return a;
+}
+
+// The motion as the take performs it, at frame t of the take: u is the performer's time, and the motion
+// being left (all of a cyclic one) has been going on for the take's lead already. A transition's blend
+// and root travel run on u alone, so that the take still goes the whole way from one motion to the
+// other; its stride keeps its nominal length (its root's speed eases between two gaits', and a swelling
+// stride on that would have no closed-form travel).
+std::function<Sample(double)> motion_function(const std::string& name, const Timing& T, const Take& k) {
+  const double L = T.transition, o = k.lead;
+  auto sample = [k](Angles a, double x, double lift) { return Sample{held(a, k), x, lift}; };
+  if (name == "idle")
+    return [=](double t) {
+      double u = k.time(t);
+      return sample(idle(T, u + o, k.swing(u)), 0, 0);
+    };
+  if (name == "walk")
+    return [=](double t) {
+      double u = k.time(t);
+      return sample(walk(T, (u + o) / T.walk, k.swing(u)), T.walk_speed * k.travel(u + o), 0);
+    };
   if (name == "jog")
-    return [=](double t) { return Sample{jog(T, t / T.jog), T.jog_speed * t, jog_lift(t / T.jog)}; };
-  if (name == "kick") return [=](double t) { return Sample{kick(T, t), 0, 0}; };
+    return [=](double t) {
+      double u = k.time(t);
+      return sample(jog(T, (u + o) / T.jog, k.swing(u)), T.jog_speed * k.travel(u + o), jog_lift((u + o) / T.jog));
+    };
+  if (name == "kick")
+    return [=](double t) {
+      double u = k.time(t);
+      return sample(kick(T, u, o, k.swing(u)), 0, 0);
+    };
   if (name == "idle-walk")
     return [=](double t) {
-      double w = smoothstep(t / L);
-      return Sample{lerp(idle(T, t), walk(T, t / T.walk), w), T.walk_speed * L * smoothstep_integral(t / L), 0};
+      double u = k.time(t), w = smoothstep(u / L);
+      Swing s = k.swing(u);
+      s.stride = 1;
+      return sample(lerp(idle(T, u + o, s), walk(T, (u + o) / T.walk, s), w),
+                    T.walk_speed * L * smoothstep_integral(u / L), 0);
     };
   if (name == "walk-idle")
     return [=](double t) {
-      double w = smoothstep(t / L);
-      return Sample{lerp(walk(T, t / T.walk), idle(T, t), w), T.walk_speed * (t - L * smoothstep_integral(t / L)), 0};
+      double u = k.time(t), w = smoothstep(u / L);
+      Swing s = k.swing(u);
+      s.stride = 1;
+      return sample(lerp(walk(T, (u + o) / T.walk, s), idle(T, u + o, s), w),
+                    T.walk_speed * (u - L * smoothstep_integral(u / L)), 0);
     };
   // Between walk and jog the phase runs at a rate easing from one cycle to the other, so both gaits are
   // evaluated in step.
@@ -190,10 +245,12 @@ std::function<Sample(double)> motion_function(const std::string& name, const Tim
   double ra = 1.0 / (up ? T.walk : T.jog), rb = 1.0 / (up ? T.jog : T.walk);
   double va = up ? T.walk_speed : T.jog_speed, vb = up ? T.jog_speed : T.walk_speed;
   return [=](double t) {
-    double w = smoothstep(t / L), W = L * smoothstep_integral(t / L);
-    double phase = ra * t + (rb - ra) * W;
-    Angles a = lerp(walk(T, phase), jog(T, phase), up ? w : 1 - w);
-    return Sample{a, va * t + (vb - va) * W, (up ? w : 1 - w) * jog_lift(phase)};
+    double u = k.time(t), w = smoothstep(u / L), W = L * smoothstep_integral(u / L);
+    double phase = ra * (u + o) + (rb - ra) * W;
+    Swing s = k.swing(u);
+    s.stride = 1;
+    Angles a = lerp(walk(T, phase, s), jog(T, phase, s), up ? w : 1 - w);
+    return sample(a, va * u + (vb - va) * W, (up ? w : 1 - w) * jog_lift(phase));
   };
 }
 
@@ -269,37 +326,62 @@ Vector3d heel(const Actor& actor, const Pose& pose, int side) {
   return G[std::size_t(side == 0 ? kFootL : kFootR)] * Vector3d(f.head.x() - 0.07 * actor.height / 1.75, f.head.y(), 0);
 }
 
-Motion make_motion(const Actor& actor, const std::string& name, std::uint64_t seed, int frames) {
+Motion make_motion(const Actor& actor, const std::string& name, std::uint64_t seed, int frames,
+                   Performance performance) {
   if (!is_motion(name)) throw Error("", "unknown motion '" + name + "'");
   Timing T = make_timing(actor, seed);
-  auto f = motion_function(name, T);
   Motion m;
   m.name = name;
   if (name == "idle") m.cycle = T.idle;
   if (name == "walk") m.cycle = T.walk;
   if (name == "jog") m.cycle = T.jog;
-  m.natural_frames = m.cycle ? m.cycle : name == "kick" ? T.kick : T.transition;
+  int first_cycle = name == "jog" || name == "jog-walk" ? T.jog : name.rfind("walk", 0) == 0 ? T.walk : T.idle;
+  auto index = [](const std::string& n) {
+    return int(std::find(motion_names().begin(), motion_names().end(), n) - motion_names().begin());
+  };
+  const std::string leaves = m.cycle ? name : first_cycle == T.jog ? "jog" : first_cycle == T.walk ? "walk" : "idle";
+  const Take take = make_take(performance, seed, index(name), index(leaves), first_cycle);
+  auto f = motion_function(name, T, take);
+  // A varied cyclic clip holds three cycles, so that each heel strikes three times wherever in the cycle
+  // the clip starts: two successive cycles of each foot.
+  const bool varied = performance == Performance::varied;
+  m.natural_frames = m.cycle ? (varied ? 3 * m.cycle : m.cycle)
+                             : name == "kick" ? T.kick : T.transition;
   if (frames <= 0) frames = m.natural_frames;
   // Centre the travel of the natural length on the capture volume.
   double centre = 0.5 * (f(0).x + f(m.natural_frames).x);
-  m.cycle_displacement = Vector3d(m.cycle ? f(m.cycle).x - f(0).x : 0, 0, 0);
+  // The cycle's travel as performed exactly: a varied take's cycles each travel a little more or less.
+  auto nominal = motion_function(name, T, Take{});
+  m.cycle_displacement = Vector3d(m.cycle ? nominal(m.cycle).x - nominal(0).x : 0, 0, 0);
   auto pose_at = [&](double t) { return to_pose(actor, f(t), f(t).x - centre); };
 
-  int first_cycle = name == "jog" || name == "jog-walk" ? T.jog : name.rfind("walk", 0) == 0 ? T.walk : T.idle;
   auto hem = swing_hem(actor, pose_at, frames, 20 * first_cycle);
   for (int i = 0; i < frames; ++i) {
     Pose p = pose_at(i);
     p.hem = hem[std::size_t(i)];
     m.poses.push_back(p);
   }
-  // A heel strike: the heel is down now (within a centimetre of the lowest it gets in the motion) and
-  // was not a frame ago.
+  // A heel strike: the heel is down now, and has been up since it was last down. A foot that rolls
+  // heel to toe stands on its heel, so down is within 3 mm of the lowest the heel gets in the motion (a
+  // jog's flight may leave a millimetre), and up is 1.5 cm above that: a foot whose heel the other
+  // foot's strike lifts a few millimetres late in its stance does not strike again as it settles. The
+  // first gait's foot lands on its ball, its heel never nearer the floor than 2.5 cm, so there down
+  // and up are both a centimetre above that lowest.
+  const double scale = actor.height / 1.75;
+  const double down = (take.heel_first ? 0.003 : 0.01) * scale, up = (take.heel_first ? 0.015 : 0.01) * scale;
   for (int side = 0; side < 2; ++side) {
     std::vector<double> z;
     for (int i = -1; i < frames; ++i) z.push_back(heel(actor, i < 0 ? pose_at(-1) : m.poses[std::size_t(i)], side).z());
-    double contact = *std::min_element(z.begin(), z.end()) + 0.01 * actor.height / 1.75;
-    for (int i = 0; i < frames; ++i)
-      if (z[std::size_t(i) + 1] < contact && z[std::size_t(i)] >= contact) m.heel_strikes[std::size_t(side)].push_back(i);
+    const double lowest = *std::min_element(z.begin(), z.end());
+    bool lifted = z[0] >= lowest + up;
+    for (int i = 0; i < frames; ++i) {
+      double h = z[std::size_t(i) + 1];
+      if (lifted && h < lowest + down) {
+        m.heel_strikes[std::size_t(side)].push_back(i);
+        lifted = false;
+      }
+      lifted |= h >= lowest + up;
+    }
   }
   return m;
 }

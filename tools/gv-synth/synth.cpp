@@ -53,6 +53,9 @@ nlohmann::ordered_json description(const SynthOptions& o, const std::vector<std:
   j["distortion"] = o.distortion;
   j["grid_step"] = o.grid_step;
   j["supersampling"] = o.supersampling;
+  // Only a varied performance is named, so that an exact capture's record, and with it the check that a
+  // folder holds the same capture, is what it was before performances had a name.
+  if (o.performance != Performance::exact) j["performance"] = performance_name(o.performance);
   j["actor"] = {{"height", a.height}, {"build", a.build}, {"vertices", a.rest.n_vertices()},
                 {"faces", a.rest.n_faces()}};
   return j;
@@ -160,7 +163,7 @@ void synthesize(const SynthOptions& options) {
   std::vector<Motion> clips;
   std::size_t total_frames = 0;
   for (const auto& name : motions) {
-    clips.push_back(make_motion(actor, name, options.seed, options.frames));
+    clips.push_back(make_motion(actor, name, options.seed, options.frames, options.performance));
     total_frames += clips.back().poses.size();
   }
   Progress progress("frames", total_frames);

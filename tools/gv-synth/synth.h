@@ -8,6 +8,8 @@
 //   DIR/truth/<motion>/motion.json              root and heading per frame, heel strikes, cycle
 //   DIR/truth/synth.json                        what was filmed (the settings and the actor)
 // The tree is built beside DIR and renamed onto it, so it appears whole or not at all.
+#include "tools/gv-synth/performance.h"
+
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -24,6 +26,7 @@ struct SynthOptions {
   double distortion = 0;            // k1 of every camera
   double grid_step = 0.015;         // metres between the skin's marching-tetrahedra samples
   int supersampling = 3;            // samples per pixel along each axis
+  Performance performance = Performance::exact; // how the actor performs the motions (performance.h)
   bool force = false;               // replace DIR even if it holds another capture
 };
 
