@@ -168,9 +168,9 @@ double worst_change(const Actor& a, const std::vector<Pose>& poses) {
 // all through (a control with one jump between cycles shows what a jump measures), and the heel on the
 // floor at every true strike. Measured (seed 1), a cycle on being the frame one strike-to-strike cycle
 // of the left heel on, or the nearer of the frames either side of it: walk, cycle 26, 78 frames, cycles
-// 25 27 (left) and 26 26 (right), a cycle on the farthest vertex 12.0–65.4 mm away and the skin 24.4 mm
-// rms at most; jog, cycle 17, 51 frames, cycles 17 17 and 18 16, 22.2–53.8 mm, 22.4 mm rms; the worst
-// frame-to-frame change 1.05× and 1.08× the median of the 8 around it.
+// 25 27 (left) and 26 26 (right), a cycle on the farthest vertex 10.6–65.3 mm away and the skin 21.5 mm
+// rms at most; jog, cycle 17, 51 frames, cycles 17 18 and 18 17, 16.1–60.4 mm, 20.8 mm rms; the worst
+// frame-to-frame change 1.05× and 1.09× the median of the 8 around it.
 TEST(Synth, VariedCyclesDifferEachTimeAndStaySmooth) {
   for (const char* name : {"walk", "jog"}) {
     Motion m = make_motion(actor(), name, 1, 0, Performance::varied);
@@ -253,8 +253,8 @@ TEST(Synth, VariedMotionsStayGenusZeroWithHeelsDownAtStrikes) {
 // A varied transition or kick begins off the pose of the clip it leaves: its first frame is no frame of
 // that clip's, exact or varied, while an exact one begins on the exact clip's first frame. Measured (the
 // farthest vertex, at the nearest frame): exact 0.0 mm for all five; varied, from the varied clip,
-// idle-walk 15.4, walk-idle 24.4, walk-jog 19.1, jog-walk 23.3, kick 15.4 mm (from the exact clip 10.3,
-// 48.0, 47.9, 69.8, 22.0 mm).
+// idle-walk 16.9, walk-idle 19.6, walk-jog 28.0, jog-walk 13.2, kick 19.2 mm (from the exact clip 22.6,
+// 48.0, 47.9, 69.8, 25.2 mm).
 TEST(Synth, VariedTransitionsBeginOffTheCycle) {
   const std::vector<std::pair<std::string, std::string>> leaves = {
       {"idle-walk", "idle"}, {"walk-idle", "walk"}, {"walk-jog", "walk"}, {"jog-walk", "jog"}, {"kick", "idle"}};

@@ -56,11 +56,13 @@ Take make_take(Performance performance, std::uint64_t seed, int motion, int leav
   // leaves, so that its first frame is no frame of that gait's clip.
   k.lead = cyclic ? rng.uniform(0, cycle) : rng.uniform(3, 8);
   // The pace swells over two cycles, so that one cycle is quicker and the next slower, by up to 2/π of
-  // the swell's amplitude, 1.5 frames: measured between the strikes of a heel, successive cycles differ
-  // by up to 1.9 frames, by 2 at most once rounded to frames, and by 1 or 2 for at least one heel in 23
-  // of seeds 1-12's 24 walks and jogs (whole frames hide a smaller difference). The swell is 5.8 % of a
-  // 26-frame walk's pace, 8.8 % of a 17-frame jog's, 3 % of a 50-frame idle's.
-  k.pace = {1.5 / cycle, 2 * cycle, rng.uniform(0, kTau)};
+  // the swell's amplitude, 1.4 frames; and drifts more slowly, over three to four cycles, so that it
+  // does not repeat every two cycles either (a clip's best loop would then be two cycles long).
+  // Measured between the strikes of a heel, successive cycles differ by 2 frames at most, and by 1 or
+  // 2 for at least one heel in 21 of seeds 1-12's 24 walks and jogs (whole frames hide the rest). The
+  // swell is 5.4 % of a 26-frame walk's pace, 8 % of a 17-frame jog's, 2.8 % of a 50-frame idle's.
+  k.pace = {1.4 / cycle, 2 * cycle, rng.uniform(0, kTau)};
+  k.tempo = {0.3 / cycle, rng.uniform(3.1, 4.3) * cycle, rng.uniform(0, kTau)};
   // The swings swell over periods that are no whole number of cycles, so that a frame one cycle on
   // never finds the same pose.
   k.stride = {0.03, rng.uniform(1.3, 1.7) * cycle, rng.uniform(0, kTau)};

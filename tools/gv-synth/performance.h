@@ -39,13 +39,13 @@ struct Swing {
 
 struct Take {
   double lead = 0;       // frames of the motion already performed at the take's first frame
-  Swell pace;            // the performer's time runs at pace.at(t) frames a frame
+  Swell pace, tempo;     // the performer's time runs at pace.at(t) + tempo.at(t) − 1 frames a frame
   Swell stride, trunk, arms, knees; // over the performer's time
   double lean = 0, head_yaw = 0, elbow = 0; // posture held through the take, radians
   bool heel_first = false; // the foot rolls heel to toe (an exact take keeps the first gait's foot)
 
   // The performer's time at frame t of the take (t itself in an exact take).
-  double time(double t) const { return pace.integral(t); }
+  double time(double t) const { return t + (pace.integral(t) - t) + (tempo.integral(t) - t); }
   Swing swing(double performer_time) const;
   // ∫₀ᵘ stride: the distance a gait covers by performer time u, in nominal frames of travel (u itself
   // in an exact take), so that the root keeps pace with the stride and the stance foot stays put.
