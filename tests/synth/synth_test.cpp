@@ -11,6 +11,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <map>
 
 using namespace gv::synth;
 
@@ -258,18 +259,26 @@ TEST(Synth, VariedMotionsStayGenusZeroWithHeelsDownAtStrikes) {
 TEST(Synth, VariedTransitionsBeginOffTheCycle) {
   const std::vector<std::pair<std::string, std::string>> leaves = {
       {"idle-walk", "idle"}, {"walk-idle", "walk"}, {"walk-jog", "walk"}, {"jog-walk", "jog"}, {"kick", "idle"}};
+  std::map<std::pair<std::string, Performance>, std::vector<std::vector<Eigen::Vector3d>>> clips;
+  auto clip = [&](const std::string& name, Performance p) -> const std::vector<std::vector<Eigen::Vector3d>>& {
+    auto& c = clips[{name, p}];
+    if (c.empty())
+      for (const Pose& pose : make_motion(actor(), name, 1, 0, p).poses) c.push_back(body(actor(), pose));
+    return c;
+  };
   for (const auto& [name, from] : leaves) {
-    auto nearest = [&](Performance p, const Motion& cycle) {
+    auto nearest = [&](Performance p, Performance of) {
       auto first = body(actor(), make_motion(actor(), name, 1, 1, p).poses[0]);
       double best = 1e9;
-      for (const Pose& pose : cycle.poses) best = std::min(best, farthest(first, body(actor(), pose)));
+      for (const auto& frame : clip(from, of)) best = std::min(best, farthest(first, frame));
       return best;
     };
-    Motion exact = make_motion(actor(), from, 1), varied = make_motion(actor(), from, 1, 0, Performance::varied);
-    double on = nearest(Performance::exact, exact), off_exact = nearest(Performance::varied, exact),
-           off_varied = nearest(Performance::varied, varied);
+    double on = nearest(Performance::exact, Performance::exact),
+           off_exact = nearest(Performance::varied, Performance::exact),
+           off_varied = nearest(Performance::varied, Performance::varied);
     std::printf("%s from %s: exact %.1f mm, varied %.1f mm from the exact clip, %.1f mm from the varied one\n",
                 name.c_str(), from.c_str(), 1000 * on, 1000 * off_exact, 1000 * off_varied);
+    EXPECT_LT(on, 1e-4) << name;
     EXPECT_GT(std::min(off_exact, off_varied), 0.01) << name;
   }
 }
