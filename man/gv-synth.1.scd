@@ -42,8 +42,10 @@ cycles, starting anywhere in the cycle; the pace swells smoothly over two cycles
 cycles, measured between the strikes of a heel, differ by a frame or two; the stride and the swings of
 the trunk, arms and knees swell by a few percent out of step with the cycle, so that no pose repeats;
 a transition or the kick starts 3 to 8 frames into the motion it leaves and holds a slightly different
-posture; and the foot rolls heel to toe, so that at each heel strike the heel is on the floor. The
-truth is the take's: the heel strikes are the frames each heel lands, root and heels are per frame,
+posture; and the gait is planted: a foot lands heel first, stays put on the floor (within 4 cm, as it
+leaves from its toes) and swings through the air, so that at each heel strike the heel is on the
+floor (the exact gait lands on the ball of the foot and slides it along the floor). The truth is the
+take's: the heel strikes are the frames each heel lands, root and heels are per frame,
 and cycle and cycle_displacement are the motion's mean ones. Three cycles of walk or jog travel
 further than the capture volume is long (about 4.2 m and 5.3 m), so their first and last frames leave
 the views of the cameras at either end.

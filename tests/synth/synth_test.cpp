@@ -169,9 +169,10 @@ double worst_change(const Actor& a, const std::vector<Pose>& poses) {
 // all through (a control with one jump between cycles shows what a jump measures), and the heel on the
 // floor at every true strike. Measured (seed 1), a cycle on being the frame one strike-to-strike cycle
 // of the left heel on, or the nearer of the frames either side of it: walk, cycle 26, 78 frames, cycles
-// 25 27 (left) and 26 26 (right), a cycle on the farthest vertex 10.6–65.3 mm away and the skin 21.5 mm
-// rms at most; jog, cycle 17, 51 frames, cycles 17 18 and 18 17, 16.1–60.4 mm, 20.8 mm rms; the worst
-// frame-to-frame change 1.05× and 1.09× the median of the 8 around it.
+// 25 27 (left) and 25 27 (right), a cycle on the farthest vertex 12.6–113.5 mm away and the skin 32.7
+// mm rms at most (most of it a fraction of a frame's swing: the cycles are no whole number of frames);
+// jog, cycle 17, 51 frames, cycles 18 16 and 16 18, 30.3–66.7 mm, 23.4 mm rms; the worst frame-to-frame
+// change 1.25× and 1.15× the median of the 8 around it.
 TEST(Synth, VariedCyclesDifferEachTimeAndStaySmooth) {
   for (const char* name : {"walk", "jog"}) {
     Motion m = make_motion(actor(), name, 1, 0, Performance::varied);
@@ -185,7 +186,8 @@ TEST(Synth, VariedCyclesDifferEachTimeAndStaySmooth) {
       ASSERT_GE(s.size(), 2u) << name;
       for (std::size_t k = 1; k < s.size(); ++k) {
         int length = s[k] - s[k - 1];
-        lengths += " " + std::to_string(length);
+        lengths += ' ';
+        lengths += std::to_string(length);
         EXPECT_LE(std::abs(length - m.cycle), 2) << name;
         if (k >= 2) {
           int before = s[k - 1] - s[k - 2];
@@ -218,7 +220,7 @@ TEST(Synth, VariedCyclesDifferEachTimeAndStaySmooth) {
                 "worst change %.2f × the median around it\n", name, m.cycle, n, lengths.c_str(), 1000 * apart,
                 1000 * off_farthest, 1000 * off, smooth);
     EXPECT_GT(apart, 0.001) << name;
-    EXPECT_LT(off, 0.03) << name;
+    EXPECT_LT(off, 0.04) << name;
     EXPECT_LT(smooth, 1.5) << name;
     // The control: the same clip cut from its first cycle's strike back to a frame half a cycle on.
     std::vector<Pose> cut(m.poses.begin(), m.poses.begin() + s[1]);
@@ -251,11 +253,42 @@ TEST(Synth, VariedMotionsStayGenusZeroWithHeelsDownAtStrikes) {
   }
 }
 
+// A varied take's feet stay put while they are down: in the walk and the jog, no heel or toe moves
+// more than 5 cm along the floor while it is within 3 mm of it. Measured: 3.9 cm (walk) and 2.8 cm
+// (jog), the toes as they leave the floor; the exact walk's, which lands on the ball of the foot, 35 cm.
+TEST(Synth, VariedFeetStayPut) {
+  for (const char* name : {"walk", "jog"}) {
+    Motion m = make_motion(actor(), name, 1, 0, Performance::varied);
+    double worst = 0;
+    for (int side = 0; side < 2; ++side) {
+      const int foot = side == 0 ? kFootL : kFootR;
+      const Bone& b = actor().bones[std::size_t(foot)];
+      for (const Eigen::Vector3d& point : {Eigen::Vector3d(b.head.x() - 0.07 * actor().height / 1.75, b.head.y(), 0),
+                                           Eigen::Vector3d(b.tail.x(), b.tail.y(), 0)}) {
+        double lo = 0, hi = 0;
+        bool down = false;
+        for (const Pose& pose : m.poses) {
+          Eigen::Vector3d p = bone_transforms(actor(), pose)[std::size_t(foot)] * point;
+          if (p.z() < 0.003) {
+            if (!down) lo = hi = p.x();
+            lo = std::min(lo, p.x()), hi = std::max(hi, p.x()), down = true;
+          } else {
+            if (down) worst = std::max(worst, hi - lo);
+            down = false;
+          }
+        }
+      }
+    }
+    std::printf("%s: a foot that is down slides %.1f cm at most\n", name, 100 * worst);
+    EXPECT_LT(worst, 0.05) << name;
+  }
+}
+
 // A varied transition or kick begins off the pose of the clip it leaves: its first frame is no frame of
 // that clip's, exact or varied, while an exact one begins on the exact clip's first frame. Measured (the
 // farthest vertex, at the nearest frame): exact 0.0 mm for all five; varied, from the varied clip,
-// idle-walk 16.9, walk-idle 19.6, walk-jog 28.0, jog-walk 13.2, kick 19.2 mm (from the exact clip 22.6,
-// 48.0, 47.9, 69.8, 25.2 mm).
+// idle-walk 16.6, walk-idle 14.9, walk-jog 22.3, jog-walk 44.1, kick 18.9 mm (from the exact clip, whose
+// gait's legs differ, 22.6, 241.5, 204.4, 103.9, 25.2 mm).
 TEST(Synth, VariedTransitionsBeginOffTheCycle) {
   const std::vector<std::pair<std::string, std::string>> leaves = {
       {"idle-walk", "idle"}, {"walk-idle", "walk"}, {"walk-jog", "walk"}, {"jog-walk", "jog"}, {"kick", "idle"}};

@@ -76,6 +76,10 @@ struct Timing {
   int idle = 50, walk = 28, jog = 18, kick = 40, transition = 32;
   double walk_speed = 1.3 / kFrameRate, jog_speed = 2.6 / kFrameRate;
   double gain = 1, leg_length = 0.9;
+  // A planted gait's legs and feet (PlantedLegs): thigh and shin lengths, the ankle's height over the
+  // sole, and how far behind and ahead of the ankle the heel, the toes and their tip reach.
+  double thigh = 0.45, shin = 0.45, ankle_height = 0.09, heel_back = 0.07, toe_ahead = 0.17, tip_ahead = 0.2,
+         tip_up = 0.01;
 };
 
 Timing make_timing(const Actor& actor, std::uint64_t seed) {
@@ -91,6 +95,14 @@ Timing make_timing(const Actor& actor, std::uint64_t seed) {
   t.walk_speed = rng.uniform(1.2, 1.4) * scale / kFrameRate;
   t.jog_speed = rng.uniform(2.4, 2.8) * scale / kFrameRate;
   t.leg_length = actor.bones[kThighL].head.z() - actor.bones[kFootL].head.z();
+  const Bone &thigh = actor.bones[kThighL], &shin = actor.bones[kShinL], &foot = actor.bones[kFootL];
+  t.thigh = (shin.head - thigh.head).norm();
+  t.shin = (foot.head - shin.head).norm();
+  t.ankle_height = foot.head.z();
+  t.heel_back = 0.07 * scale;
+  t.toe_ahead = foot.tail.x() - foot.head.x();
+  t.tip_ahead = t.toe_ahead + 0.03 * scale;
+  t.tip_up = 0.01 * scale;
   return t;
 }
 
@@ -113,28 +125,98 @@ Angles idle(const Timing& T, double t, const Swing& w) {
   return a;
 }
 
-// The pitch of a foot over the floor (toes up positive) as its leg goes round a cycle of the gait, for
-// a foot that rolls heel to toe. A leg's knee lifts it off the floor for half the cycle and sets it down
-// at leg phase 0.3 + π/2, just as the other leg's knee starts to lift. The foot comes down toes up, so
-// that its heel, 0.07 behind the ankle, is then lower than the other foot's flat sole and takes the
-// body's weight; it is flat soon after and stays flat until its own knee lifts it, so that the heel
-// stays down through the stance and no toe pushes the body off it; in the air it turns toes up again.
-double foot_pitch(double p) {
-  const double strike = 0.25, flat = 0.45, ready = kTau - 0.5;
-  const double q = std::fmod(std::fmod(p - 0.3 - M_PI / 2, kTau) + kTau, kTau);
-  if (q < flat) return strike * (1 - smoothstep(q / flat));
-  if (q < M_PI) return 0;
-  if (q < ready) return strike * smoothstep((q - M_PI) / (ready - M_PI));
-  return strike;
-}
+// A planted gait's legs, as they would be with a level pelvis: each foot stays put on the floor through
+// its stance while the root travels on, lands heel first and leaves from its toes, and swings through
+// the air between. Leg phase g (in cycles) 0 is the heel strike; the stance lasts `duty` of the cycle
+// (over a half: both feet are down at once, as in a walk; under: the flight of a jog).
+struct PlantedLegs {
+  const Timing& T;
+  double travel, duty, knee_lift; // root travel over a cycle (metres), stance share, knee lift in swing
+  static constexpr double knee = 0.1, strike = 0.2, landing_roll = 0.25, toe_off = 0.5, jog_push = 0.35;
+
+  double reach() const { return travel * duty / 2; } // the ankle's lead on the hip at the strike
+  double radius(double k) const { return std::hypot(T.thigh + T.shin * std::cos(k), T.shin * std::sin(k)); }
+  // The hip angle that puts the ankle `ahead` metres in front of the hip with the knee bent by k.
+  double hip_for(double ahead, double k) const {
+    double A = T.thigh + T.shin * std::cos(k), B = T.shin * std::sin(k);
+    return std::atan2(B, A) + std::asin(std::clamp(ahead / radius(k), -1.0, 1.0));
+  }
+  // How far below the hip the lowest of the foot's floor points is (to_pose's: heel, toes and their
+  // tip), for the ankle `ahead` of the hip, the knee bent by k and the foot pitched by b (toes up).
+  double sole(double ahead, double k, double b) const {
+    double h = hip_for(ahead, k), ankle = T.thigh * std::cos(h) + T.shin * std::cos(h - k);
+    auto below = [&](double x, double up) { return (T.ankle_height - up) * std::cos(b) - x * std::sin(b); };
+    return ankle + std::max({below(-T.heel_back, 0), below(T.toe_ahead, 0), below(T.tip_ahead, T.tip_up)});
+  }
+  // The ankle's lead on the hip in stance: back at the root's speed, and forward or back as much as
+  // the foot's pitch moves the point it stands on, so that the heel stays put as the foot flattens and
+  // the toes as it rolls onto them.
+  double ahead(double g) const {
+    double p = pitch(g);
+    double shift = p > 0 ? T.heel_back * (std::cos(p) - 1) - T.ankle_height * std::sin(p)
+                         : T.toe_ahead * (1 - std::cos(p)) - T.ankle_height * std::sin(p);
+    return reach() - travel * g + shift;
+  }
+  double heel_off() const { return std::min(0.5, duty) - 0.1; }
+
+  // How far the foot has rolled onto its toes (radians, toes down) at stance phase g.
+  double roll(double g) const {
+    if (g < heel_off()) return 0;
+    if (duty <= 0.5) return jog_push * smoothstep((g - heel_off()) / (duty - heel_off()));
+    if (g < 0.5) return landing_roll * smoothstep((g - heel_off()) / 0.1);
+    return landing_roll + (toe_off - landing_roll) * smoothstep((g - 0.5) / (duty - 0.5));
+  }
+  // The knee in stance: straight, except that a walk's rear knee bends as the foot rolls onto its toes
+  // so that, while both feet are down, its toes stay as low as the front heel (the knee that shortens
+  // the rear leg in the pre-swing). The sole only gets shallower as the knee bends: halving finds it.
+  double bent_knee(double g) const {
+    double front = sole(ahead(g - 0.5), knee, pitch(g - 0.5));
+    double lo = knee, hi = 1.4;
+    if (sole(ahead(g), lo, -roll(g)) <= front) return lo;
+    for (int i = 0; i < 30; ++i) {
+      double mid = 0.5 * (lo + hi);
+      (sole(ahead(g), mid, -roll(g)) > front ? lo : hi) = mid;
+    }
+    return 0.5 * (lo + hi);
+  }
+  double stance_knee(double g) const {
+    if (duty <= 0.5 || g < heel_off()) return knee;
+    if (g < 0.5) return knee + (bent_knee(0.5) - knee) * smoothstep((g - heel_off()) / 0.1);
+    return bent_knee(g);
+  }
+  // Hip and knee at leg phase g: in stance the ankle moves back at the root's speed; in swing the hip
+  // returns along a cubic whose ends meet the stance's angles and rates, and the knee, straightening
+  // from the toe-off, lifts the foot.
+  std::pair<double, double> leg(double g) const {
+    if (g < duty) {
+      double k = stance_knee(g);
+      return {hip_for(ahead(g), k), k};
+    }
+    const double F = reach(), off = stance_knee(duty), s = (g - duty) / (1 - duty);
+    const double h0 = hip_for(ahead(duty), off), h1 = hip_for(ahead(0), knee);
+    const double R = radius(knee), rate = -travel / std::sqrt(R * R - F * F) * (1 - duty);
+    const double s2 = s * s, s3 = s2 * s;
+    double h = (2 * s3 - 3 * s2 + 1) * h0 + (s3 - 2 * s2 + s) * rate + (-2 * s3 + 3 * s2) * h1 + (s3 - s2) * rate;
+    return {h, knee + (off - knee) * (1 - smoothstep(s)) + knee_lift * std::pow(std::sin(M_PI * s), 2)};
+  }
+  // The foot's pitch (toes up positive) at leg phase g: toes up at the strike and flat a twelfth of a
+  // cycle on; rolling onto its toes until it leaves the floor; toes up again by four fifths of its swing.
+  double pitch(double g) const {
+    if (g < 1.0 / 12) return strike * (1 - smoothstep(g * 12));
+    if (g < duty) return -roll(g);
+    return -roll(duty) + (roll(duty) + strike) * smoothstep((g - duty) / (0.8 * (1 - duty)));
+  }
+};
 
 // A gait whose stance foot stays put: the hip's swing covers the ground the root travels in a step.
 Angles gait(const Timing& T, double phase, double speed, double cycle, double knee_lift, double arm, double elbow,
-            double lean, const Swing& w) {
+            double lean, double duty, const Swing& w) {
   double stride = speed * w.stride * cycle / (kTau * T.leg_length);
   double g = T.gain * w.trunk;
   knee_lift *= w.knees;
   arm *= w.arms;
+  // The trunk's swing keeps the first gait's timing in a planted one too: the pelvis level as a heel
+  // strikes, so that the heel meets the floor as its leg reaches it.
   Angles a;
   a.sway = 0.02 * std::sin(kTau * phase);
   a.surge = 0.01 * std::sin(2 * kTau * phase);
@@ -142,23 +224,38 @@ Angles gait(const Timing& T, double phase, double speed, double cycle, double kn
   a.spine_twist = 0.1 * g * std::sin(kTau * phase);
   a.tilt = 0.03 * std::sin(kTau * phase);
   a.lean = lean;
+  if (w.planted) {
+    const PlantedLegs legs{T, speed * w.stride * cycle, duty, knee_lift};
+    for (int s = 0; s < 2; ++s) {
+      double q = phase + 0.5 * s, leg = q - std::floor(q);
+      auto [h, k] = legs.leg(leg);
+      a.hip[s] = h;
+      a.knee[s] = k;
+      a.ankle[s] = legs.pitch(leg) - h + k;
+      // The arm swings against its leg: furthest back as that heel strikes.
+      a.shoulder[s] = -arm * g * std::cos(kTau * q);
+      a.elbow[s] = elbow + 0.15 * std::max(0.0, std::sin(kTau * q));
+    }
+    return a;
+  }
   for (int s = 0; s < 2; ++s) {
     double p = kTau * (phase + 0.5 * s);
     double swing = std::max(0.0, std::cos(p - 0.3));
     a.hip[s] = 0.05 + stride * std::sin(p) + 0.2 * knee_lift * swing * swing;
     a.knee[s] = 0.1 + knee_lift * swing * swing;
-    a.ankle[s] = w.heel_first ? foot_pitch(p) - a.hip[s] + a.knee[s] : 0.2 * std::cos(p);
+    a.ankle[s] = 0.2 * std::cos(p);
     a.shoulder[s] = -arm * g * std::sin(p);
     a.elbow[s] = elbow + 0.15 * std::max(0.0, -std::sin(p));
   }
   return a;
 }
 
+// A planted walk's feet are down for 62 % of the cycle each, a jog's for 38 %.
 Angles walk(const Timing& T, double phase, const Swing& w) {
-  return gait(T, phase, T.walk_speed, T.walk, 0.6, 0.3, 0.3, 0.04, w);
+  return gait(T, phase, T.walk_speed, T.walk, 0.6, 0.3, 0.3, 0.04, 0.62, w);
 }
 Angles jog(const Timing& T, double phase, const Swing& w) {
-  return gait(T, phase, T.jog_speed, T.jog, 1.05, 0.45, 1.2, 0.12, w);
+  return gait(T, phase, T.jog_speed, T.jog, 1.05, 0.45, 1.2, 0.12, 0.38, w);
 }
 
 // t is the kick's own time, from its start; the idle under it has been going on for `lead` frames more.
@@ -186,6 +283,11 @@ struct Sample {
 };
 
 double jog_lift(double phase) { return 0.03 * (0.5 - 0.5 * std::cos(2 * kTau * phase)); }
+// A planted jog is in the air only while both feet are: the last 24 % of each half cycle.
+double planted_jog_lift(double phase) {
+  double q = 2 * phase - std::floor(2 * phase), air = 1 - 2 * 0.38;
+  return q < 1 - air ? 0 : 0.03 * std::pow(std::sin(M_PI * (q - (1 - air)) / air), 2);
+}
 
 // The posture a take holds, over whatever the motion's angles are.
 Angles held(Angles a, const Take& k) {
@@ -216,7 +318,7 @@ std::function<Sample(double)> motion_function(const std::string& name, const Tim
   if (name == "jog")
     return [=](double t) {
       double u = k.time(t);
-      return sample(jog(T, (u + o) / T.jog, k.swing(u)), T.jog_speed * k.travel(u + o), jog_lift((u + o) / T.jog));
+      return sample(jog(T, (u + o) / T.jog, k.swing(u)), T.jog_speed * k.travel(u + o), (k.planted ? planted_jog_lift((u + o) / T.jog) : jog_lift((u + o) / T.jog)));
     };
   if (name == "kick")
     return [=](double t) {
@@ -250,7 +352,7 @@ std::function<Sample(double)> motion_function(const std::string& name, const Tim
     Swing s = k.swing(u);
     s.stride = 1;
     Angles a = lerp(walk(T, phase, s), jog(T, phase, s), up ? w : 1 - w);
-    return sample(a, va * u + (vb - va) * W, (up ? w : 1 - w) * jog_lift(phase));
+    return sample(a, va * u + (vb - va) * W, (up ? w : 1 - w) * (k.planted ? planted_jog_lift(phase) : jog_lift(phase)));
   };
 }
 
@@ -361,14 +463,14 @@ Motion make_motion(const Actor& actor, const std::string& name, std::uint64_t se
     p.hem = hem[std::size_t(i)];
     m.poses.push_back(p);
   }
-  // A heel strike: the heel is down now, and has been up since it was last down. A foot that rolls
-  // heel to toe stands on its heel, so down is within 3 mm of the lowest the heel gets in the motion (a
-  // jog's flight may leave a millimetre), and up is 1.5 cm above that: a foot whose heel the other
-  // foot's strike lifts a few millimetres late in its stance does not strike again as it settles. The
-  // first gait's foot lands on its ball, its heel never nearer the floor than 2.5 cm, so there down
-  // and up are both a centimetre above that lowest.
+  // A heel strike: the heel is down now, and has been up since it was last down. A planted foot stands
+  // on its heel, so down is within 3 mm of the lowest the heel gets in the motion (a jog's flight may
+  // leave a millimetre), and up is 1.5 cm above that: a heel that the other foot's toe-off lifts a few
+  // millimetres just after it lands does not strike again as it settles. The first gait's foot lands on
+  // its ball, its heel never nearer the floor than 2.5 cm, so there down and up are both a centimetre
+  // above that lowest.
   const double scale = actor.height / 1.75;
-  const double down = (take.heel_first ? 0.003 : 0.01) * scale, up = (take.heel_first ? 0.015 : 0.01) * scale;
+  const double down = (take.planted ? 0.003 : 0.01) * scale, up = (take.planted ? 0.015 : 0.01) * scale;
   for (int side = 0; side < 2; ++side) {
     std::vector<double> z;
     for (int i = -1; i < frames; ++i) z.push_back(heel(actor, i < 0 ? pose_at(-1) : m.poses[std::size_t(i)], side).z());

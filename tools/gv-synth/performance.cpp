@@ -27,7 +27,7 @@ double Swell::integral(double t) const {
 
 Swing Take::swing(double performer_time) const {
   return {stride.at(performer_time), trunk.at(performer_time), arms.at(performer_time), knees.at(performer_time),
-          heel_first};
+          planted};
 }
 
 namespace {
@@ -59,10 +59,10 @@ Take make_take(Performance performance, std::uint64_t seed, int motion, int leav
   // the swell's amplitude, 1.4 frames; and drifts more slowly, over three to four cycles, so that it
   // does not repeat every two cycles either (a clip's best loop would then be two cycles long).
   // Measured between the strikes of a heel, successive cycles differ by 2 frames at most, and by 1 or
-  // 2 for at least one heel in 21 of seeds 1-12's 24 walks and jogs (whole frames hide the rest). The
+  // 2 for at least one heel in 22 of seeds 1-12's 24 walks and jogs (whole frames hide the rest). The
   // swell is 5.4 % of a 26-frame walk's pace, 8 % of a 17-frame jog's, 2.8 % of a 50-frame idle's.
   k.pace = {1.4 / cycle, 2 * cycle, rng.uniform(0, kTau)};
-  k.tempo = {0.3 / cycle, rng.uniform(3.1, 4.3) * cycle, rng.uniform(0, kTau)};
+  k.tempo = {0.2 / cycle, rng.uniform(3.1, 4.3) * cycle, rng.uniform(0, kTau)};
   // The swings swell over periods that are no whole number of cycles, so that a frame one cycle on
   // never finds the same pose.
   k.stride = {0.03, rng.uniform(1.3, 1.7) * cycle, rng.uniform(0, kTau)};
@@ -77,7 +77,7 @@ Take make_take(Performance performance, std::uint64_t seed, int motion, int leav
   k.lean = p.lean;
   k.head_yaw = p.head_yaw;
   k.elbow = p.elbow;
-  k.heel_first = true;
+  k.planted = true;
   return k;
 }
 

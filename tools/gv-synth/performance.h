@@ -8,8 +8,10 @@
 // few percent, so successive cycles last a frame or two more or less; the stride and the swings of the
 // trunk, arms and knees grow and shrink by a few percent, out of step with the cycle, so no cycle
 // repeats another; a take begins part way into its motion (a transition or the kick a few frames into
-// the gait it leaves); each take holds a slightly different posture; and the heel, not the ball of the
-// foot, meets the floor first.
+// the gait it leaves); each take holds a slightly different posture; and the gait is planted: a foot
+// lands heel first, stays put on the floor while the body goes over it and leaves from its toes (the
+// exact take's gait, kept for the bytes its captures are pinned by, lands on the ball of the foot and
+// slides it some 35 cm along the floor in a walk).
 #include <cstdint>
 #include <string>
 
@@ -31,10 +33,10 @@ struct Swell {
 };
 
 // How the actor swings at one instant: factors on the motion's swings (1 in an exact take), and
-// whether the foot rolls heel to toe.
+// whether the gait is planted.
 struct Swing {
   double stride = 1, trunk = 1, arms = 1, knees = 1;
-  bool heel_first = false;
+  bool planted = false;
 };
 
 struct Take {
@@ -42,7 +44,7 @@ struct Take {
   Swell pace, tempo;     // the performer's time runs at pace.at(t) + tempo.at(t) − 1 frames a frame
   Swell stride, trunk, arms, knees; // over the performer's time
   double lean = 0, head_yaw = 0, elbow = 0; // posture held through the take, radians
-  bool heel_first = false; // the foot rolls heel to toe (an exact take keeps the first gait's foot)
+  bool planted = false; // a planted gait (an exact take keeps the first gait's legs)
 
   // The performer's time at frame t of the take (t itself in an exact take).
   double time(double t) const { return t + (pace.integral(t) - t) + (tempo.integral(t) - t); }
