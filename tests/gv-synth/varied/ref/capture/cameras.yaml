@@ -1,6 +1,6 @@
 %YAML:1.0
 ---
-# gv-synth 0.1.0 -o capture --cameras 2 --size 48x36 --motions walk --performance varied --grid-step 0.025 --threads 1
+# gv-synth 0.1.0 -o capture --cameras 2 --size 48x36 --motions walk --performance varied --grid-step 0.025
 units: m
 up: [ 0., 0., 1. ]
 floor: 0.
