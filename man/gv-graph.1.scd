@@ -103,10 +103,11 @@ written beside itself and renamed into place; same inputs, same bytes, whatever 
 
 # EXAMPLES
 
-The graph of a character built by *scripts/character.mk*:
+The graph of a character built by *scripts/character.mk*, which *gv-blend*(1) then blends into the graph
+the player plays:
 
-	gv-graph out/character/\*.avi --one-shot kick --rig capture/cameras.yaml -o out/character/graph.json
+	gv-graph out/character/\*.avi --one-shot kick --rig capture/cameras.yaml -o out/character/clips.json
 
 # SEE ALSO
 
-*gv-play*(1), *gv-video*(1), *gv-info*(1), *gv-synth*(1)
+*gv-blend*(1), *gv-play*(1), *gv-video*(1), *gv-info*(1), *gv-synth*(1)

@@ -39,7 +39,7 @@ on stderr and exit status 1.
 
 *1* *2* *3* *k*: idle, walk, jog, kick when the graph has them; otherwise digit _i_ is the graph's _i_-th
 clip. *Left* *Right*: turn the walking direction (in cyclic states). Left drag: orbit; right or middle
-drag: pan; wheel: zoom. *f*: follow the character. *c*: the rig's cameras in turn, then the free view.
+drag: pan; wheel: zoom. *f*: follow the character (the orbit turns about its root, at the height of its clip's middle). *c*: the rig's cameras in turn, then the free view.
 *Space*: pause; *.* and *,*: step forward and back (a single video); *+* and *-*: speed. *q*, *Esc*: quit.
 
 # OPTIONS
@@ -128,4 +128,4 @@ Render frame 0 of a clip through camera cam03 of the capture:
 
 # SEE ALSO
 
-*gv-video*(1), *gv-graph*(1), *gv-info*(1)
+*gv-video*(1), *gv-graph*(1), *gv-blend*(1), *gv-info*(1)
