@@ -21,8 +21,8 @@ std::string writer_id() {
   return std::string(host) + "-" + std::to_string(::getpid()) + "-" + std::to_string(next++);
 }
 
-// A process killed while writing (SIGKILL, a power cut) leaves its temporary file behind, never the
-// output. The next writer of the same output removes those of this host's processes that no longer run.
+// A process killed while writing (SIGKILL, a power cut) leaves its temporary file (or folder) behind,
+// never the output. The next writer of the same output removes those of this host's processes that no longer run.
 void remove_stale_temporaries(const std::filesystem::path& dir, const std::string& prefix, const std::string& suffix) {
   char host[256] = "host";
   ::gethostname(host, sizeof host - 1);
@@ -34,7 +34,7 @@ void remove_stale_temporaries(const std::filesystem::path& dir, const std::strin
     const std::string rest = name.substr(own.size());
     const long pid = std::strtol(rest.c_str(), nullptr, 10);
     if (pid > 0 && ::kill(static_cast<pid_t>(pid), 0) != 0 && errno == ESRCH)
-      std::filesystem::remove(entry.path(), ec);
+      std::filesystem::remove_all(entry.path(), ec);
   }
 }
 
@@ -64,6 +64,41 @@ void AtomicOutput::commit() {
   std::filesystem::rename(temp_, path_, ec);
   if (ec) throw Error(path_.string(), "cannot write: " + ec.message());
   committed_ = true;
+}
+
+AtomicFolder::AtomicFolder(std::filesystem::path path) : path_(std::move(path)) {
+  if (path_.empty() || path_.filename().empty()) throw Error(path_.string(), "not a folder name");
+  auto dir = path_.parent_path();
+  if (!dir.empty() && !std::filesystem::is_directory(dir))
+    throw Error(path_.string(), "folder " + dir.string() + " does not exist");
+  std::error_code ec;
+  if (std::filesystem::exists(path_, ec) && !std::filesystem::is_directory(path_, ec))
+    throw Error(path_.string(), "is a file, not a folder");
+  const std::string prefix = "." + path_.filename().string() + ".tmp-";
+  remove_stale_temporaries(dir, prefix, "");
+  temp_ = dir / (prefix + writer_id());
+  if (!std::filesystem::create_directory(temp_, ec)) throw Error(path_.string(), "cannot create: " + ec.message());
+}
+
+AtomicFolder::~AtomicFolder() {
+  if (!committed_) {
+    std::error_code ec;
+    std::filesystem::remove_all(temp_, ec);
+  }
+}
+
+void AtomicFolder::commit() {
+  std::error_code ec;
+  const auto dir = path_.parent_path();
+  const auto old = dir / ("." + path_.filename().string() + ".tmp-" + writer_id());
+  if (std::filesystem::exists(path_, ec)) {
+    std::filesystem::rename(path_, old, ec);
+    if (ec) throw Error(path_.string(), "cannot replace: " + ec.message());
+  }
+  std::filesystem::rename(temp_, path_, ec);
+  if (ec) throw Error(path_.string(), "cannot write: " + ec.message());
+  committed_ = true;
+  std::filesystem::remove_all(old, ec);
 }
 
 } // namespace gv

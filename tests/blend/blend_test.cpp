@@ -65,7 +65,7 @@ std::string blended(Method method, const std::string& name) {
   o.input = graph_found().string();
   o.output = (scratch() / (name + ".json")).string();
   o.method = method;
-  write_motion_graph(blend_graph(o), o.output);
+  blend_graph(o);
   return o.output;
 }
 

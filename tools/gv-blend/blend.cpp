@@ -2,6 +2,7 @@
 
 #include "formats/geometry_video.h"
 #include "formats/rig.h"
+#include "libshared/atomic_output.h"
 #include "libshared/error.h"
 #include "libshared/floor_frame.h"
 #include "libshared/parallel_for.h"
@@ -100,7 +101,9 @@ Clip load(const std::string& path, const MotionClip& entry, int first, int last,
   return c;
 }
 
-void write(const Clip& c, const std::string& path, const GeometryVideoHeader& like, const FloorFrame& floor) {
+// Writes the clip to `path`; errors name `name`, where the file goes once the folder is in place.
+void write(const Clip& c, const std::string& path, const std::string& name, const GeometryVideoHeader& like,
+           const FloorFrame& floor) try {
   std::vector<GeometryImage> frames(c.local.size());
   Eigen::Vector3d lo = Eigen::Vector3d::Constant(INFINITY), hi = -lo;
   for (std::size_t f = 0; f < frames.size(); ++f) {
@@ -125,6 +128,8 @@ void write(const Clip& c, const std::string& path, const GeometryVideoHeader& li
   GeometryVideoWriter writer(path, header);
   for (std::size_t f = 0; f < frames.size(); ++f) writer.add(frames[f], path + " frame " + std::to_string(f));
   writer.finish();
+} catch (const Error& e) {
+  throw Error(name, e.reason());
 }
 
 // One frame to blend: out[index] becomes (1 − w)·target + w·source, the source's root placed at
@@ -236,9 +241,7 @@ MotionGraph blend_graph(const BlendOptions& o) {
         throw Error(path, std::to_string(h.frames) + " frames, but the graph gives " + c.name + " " + std::to_string(c.frames));
       headers[c.name] = h;
     }
-  std::error_code ec;
-  fs::create_directories(out_dir, ec);
-  if (ec) throw Error(out_dir.string(), "cannot create: " + ec.message());
+  AtomicFolder videos(out_dir);
 
   // The frames each join blends: none for a cut, --blend-frames, or (auto) as many as its cut needs.
   auto frames_for = [&](const Clip& a, int f, const Clip& b, int g) {
@@ -256,7 +259,8 @@ MotionGraph blend_graph(const BlendOptions& o) {
     e.frames = static_cast<int>(made.local.size());
     e.root.clear();
     for (const RootPose& r : made.root) e.root.push_back({floor.to_rig(r.position), r.heading});
-    write(made, video.string(), headers.at(c.name), floor);
+    write(made, (videos.temp_path() / video.filename()).string(), video.lexically_relative(fs::current_path()).string(),
+          headers.at(c.name), floor);
     return e;
   };
 
@@ -358,6 +362,15 @@ MotionGraph blend_graph(const BlendOptions& o) {
     made.enter = {b};
     out.transitions.push_back(made);
   }
+  // The graph is written whole before the videos' folder goes into place, and goes in right after it.
+  const fs::path staged = videos.temp_path() / out_json.filename();
+  write_motion_graph(out, staged.string());
+  AtomicOutput graph_file(o.output);
+  std::error_code ec;
+  fs::rename(staged, graph_file.temp_path(), ec);
+  if (ec) throw Error(o.output, "cannot write: " + ec.message());
+  videos.commit();
+  graph_file.commit();
   return out;
 }
 

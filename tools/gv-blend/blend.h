@@ -36,8 +36,9 @@ struct BlendOptions {
 // blend (0) to the frame shown after it (1): (j + 1)/(n + 1), or its smoothstep.
 double blend_weight(int j, int n, Ease ease);
 
-// Writes the videos and returns the graph (the caller writes it). Throws gv::Error naming the file at
-// fault, gv::UsageError for bad options.
+// Writes the videos and the graph, which appear together or not at all (the videos' folder and the graph
+// are each written beside themselves and renamed into place, one after the other), and returns the graph.
+// Throws gv::Error naming the file at fault, gv::UsageError for bad options.
 MotionGraph blend_graph(const BlendOptions& options);
 
 } // namespace gv::blend

@@ -27,8 +27,7 @@ int main(int argc, char** argv) {
   app.add_option("--ease", o.ease, "The blend's weights over its frames: linear (the paper) or smooth (smoothstep)")
       ->transform(CLI::CheckedTransformer(eases))->capture_default_str();
   return cli.run(argc, argv, [&] {
-    gv::MotionGraph graph = gv::blend::blend_graph(o);
-    gv::write_motion_graph(graph, o.output);
+    const gv::MotionGraph graph = gv::blend::blend_graph(o);
     gv::note(o.output + ": " + std::to_string(graph.clips.size()) + " clips, " + std::to_string(graph.transitions.size()) +
              " transitions blended");
     return 0;
