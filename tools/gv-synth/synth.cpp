@@ -6,6 +6,7 @@
 #include "formats/mesh.h"
 #include "formats/rig.h"
 #include "libshared/context.h"
+#include "libshared/atomic_output.h"
 #include "libshared/error.h"
 #include "libshared/parallel_for.h"
 #include "libshared/progress.h"
@@ -86,14 +87,6 @@ void check_output(const fs::path& dir, const std::string& wanted, bool force) {
 }
 
 // Removes the temporary tree unless the run got as far as renaming it into place.
-struct TempTree {
-  fs::path path;
-  ~TempTree() {
-    std::error_code ec;
-    if (!path.empty()) fs::remove_all(path, ec);
-  }
-};
-
 void write_png(const fs::path& p, const cv::Mat& image) {
   if (!gv::write_png(p, image)) throw Error(p.string(), "cannot write");
 }
@@ -148,14 +141,16 @@ void synthesize(const SynthOptions& options) {
   std::string wanted = description(options, motions, actor).dump(2) + "\n";
   check_output(dir, wanted, options.force);
 
-  TempTree tmp{dir.parent_path() / (dir.filename().string() + ".gv-synth-tmp")};
+  // The capture appears whole or not at all: the old one (the same capture, or replaced by --force) goes
+  // only once the new one is complete.
   std::error_code ec;
-  fs::remove_all(tmp.path, ec);
-  if (!fs::create_directories(tmp.path / "truth", ec)) throw Error(tmp.path.string(), "cannot create: " + ec.message());
+  if (!dir.parent_path().empty()) fs::create_directories(dir.parent_path(), ec); // -o a/b/capture makes a/b
+  AtomicFolder tmp(dir);
+  if (!fs::create_directories(tmp.temp_path() / "truth", ec)) throw Error(dir.string(), "cannot create: " + ec.message());
 
   Rig rig = studio_rig(options.cameras, options.width, options.height, options.distortion);
-  write_rig(rig, (tmp.path / "cameras.yaml").string());
-  write_text(tmp.path / "truth" / "synth.json", wanted);
+  write_rig(rig, (tmp.temp_path() / "cameras.yaml").string());
+  write_text(tmp.temp_path() / "truth" / "synth.json", wanted);
 
   std::vector<Backdrop> backdrops(rig.cameras.size());
   parallel_for(rig.cameras.size(), [&](std::size_t c) { backdrops[c] = make_backdrop(rig.cameras[c]); });
@@ -170,9 +165,9 @@ void synthesize(const SynthOptions& options) {
   Timer rendering("render");
   for (std::size_t mi = 0; mi < clips.size(); ++mi) {
     const Motion& m = clips[mi];
-    fs::path truth = tmp.path / "truth" / m.name;
+    fs::path truth = tmp.temp_path() / "truth" / m.name;
     for (const auto& cam : rig.cameras) {
-      fs::create_directories(tmp.path / m.name / cam.name);
+      fs::create_directories(tmp.temp_path() / m.name / cam.name);
       fs::create_directories(truth / "mask" / cam.name);
     }
     for (std::size_t f = 0; f < m.poses.size(); ++f) {
@@ -184,7 +179,7 @@ void synthesize(const SynthOptions& options) {
         const Camera& cam = rig.cameras[c];
         std::uint64_t noise = mix(mix(mix(options.seed, mi), f), c);
         View v = render_view(cam, backdrops[c], actor, posed, shadow, noise, options.supersampling);
-        write_png(tmp.path / m.name / cam.name / (frame + ".png"), v.image);
+        write_png(tmp.temp_path() / m.name / cam.name / (frame + ".png"), v.image);
         write_png(truth / "mask" / cam.name / (frame + ".png"), v.mask);
       });
       progress.step();
@@ -195,18 +190,7 @@ void synthesize(const SynthOptions& options) {
   stats()["frames"] = total_frames;
   stats()["seconds_per_frame"] = total_frames ? seconds / double(total_frames) : 0.0;
 
-  // Swap the finished tree in: the old one (the same capture, or replaced by --force) goes only once the
-  // new one is complete.
-  fs::path old = dir.parent_path() / (dir.filename().string() + ".gv-synth-old");
-  fs::remove_all(old, ec);
-  if (fs::exists(dir)) {
-    fs::rename(dir, old, ec);
-    if (ec) throw Error(dir.string(), "cannot replace: " + ec.message());
-  }
-  fs::rename(tmp.path, dir, ec);
-  if (ec) throw Error(dir.string(), "cannot create: " + ec.message());
-  tmp.path.clear();
-  fs::remove_all(old, ec);
+  tmp.commit();
 }
 
 } // namespace gv::synth
