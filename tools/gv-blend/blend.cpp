@@ -5,7 +5,6 @@
 #include "libshared/atomic_output.h"
 #include "libshared/error.h"
 #include "libshared/floor_frame.h"
-#include "libshared/parallel_for.h"
 #include "libshared/progress.h"
 #include "libshared/root_placement.h"
 #include "libshared/stats.h"
@@ -32,8 +31,6 @@ struct Clip {
   int first = 0; // the frame of the video that local[0] is
 };
 
-Eigen::Isometry3d pose_of(const RootPose& r) { return floor_pose(r); }
-
 RootPose root_of(const Eigen::Isometry3d& pose, double height) {
   RootPose r;
   r.position = Eigen::Vector3d(pose.translation().x(), pose.translation().y(), height);
@@ -57,7 +54,7 @@ Eigen::Isometry3d power(const Eigen::Isometry3d& t, long q) {
 
 // Where the player puts the frame after the last of `root`: the last step repeated (root_placement.h).
 Eigen::Isometry3d pose_after(const std::vector<RootPose>& root) {
-  return pose_of(root.back()) * step_after(root, static_cast<int>(root.size()) - 1);
+  return floor_pose(root.back()) * step_after(root, static_cast<int>(root.size()) - 1);
 }
 
 // Frame k of a cyclic clip played round and round, k any integer: its frame k mod L and the placement the
@@ -71,8 +68,8 @@ Lap lap(const Clip& c, long k) {
   const long L = static_cast<long>(c.root.size());
   const long q = k >= 0 ? k / L : -((-k + L - 1) / L);
   const int r = static_cast<int>(k - q * L);
-  const Eigen::Isometry3d cycle = pose_after(c.root) * pose_of(c.root.front()).inverse();
-  return {r, power(cycle, q) * pose_of(c.root[static_cast<std::size_t>(r)])};
+  const Eigen::Isometry3d cycle = pose_after(c.root) * floor_pose(c.root.front()).inverse();
+  return {r, power(cycle, q) * floor_pose(c.root[static_cast<std::size_t>(r)])};
 }
 
 // Frames first..last of a video, each in its root's frame.
@@ -90,7 +87,7 @@ Clip load(const std::string& path, const MotionClip& entry, int first, int last,
     if (f < first) continue;
     RootPose r = entry.root[static_cast<std::size_t>(f)];
     r.position = floor.to_floor(r.position);
-    const Eigen::Isometry3d to_local = pose_of(r).inverse();
+    const Eigen::Isometry3d to_local = floor_pose(r).inverse();
     const Eigen::Matrix3d turn = to_local.linear() * floor.rotation;
     for (auto& p : image.position) p = (to_local * floor.to_floor(p.cast<double>())).cast<float>();
     for (auto& n : image.normal) n = (turn * n.cast<double>()).cast<float>();
@@ -107,7 +104,7 @@ void write(const Clip& c, const std::string& path, const std::string& name, cons
   std::vector<GeometryImage> frames(c.local.size());
   Eigen::Vector3d lo = Eigen::Vector3d::Constant(INFINITY), hi = -lo;
   for (std::size_t f = 0; f < frames.size(); ++f) {
-    const Eigen::Isometry3d placed = pose_of(c.root[f]);
+    const Eigen::Isometry3d placed = floor_pose(c.root[f]);
     frames[f].size = c.local[f].size;
     frames[f].units = c.local[f].units;
     frames[f].colour = c.local[f].colour;
@@ -284,13 +281,13 @@ MotionGraph blend_graph(const BlendOptions& o) {
     cycle.root.assign(whole.root.begin() + offset, whole.root.begin() + offset + L);
     const int k = std::min({use_before ? before : after, L / 2, c.cyclic ? frames_for(cycle, L - 1, cycle, 0) : 0});
     // One lap of the cycle: the placement that takes frame start to where the frame after end goes.
-    const Eigen::Isometry3d one_lap = pose_after(cycle.root) * pose_of(cycle.root.front()).inverse();
+    const Eigen::Isometry3d one_lap = pose_after(cycle.root) * floor_pose(cycle.root.front()).inverse();
     std::vector<Pair> pairs;
     for (int j = 0; j < k; ++j) {
       const int t = use_before ? L - k + j : j;          // the frame of the cycle blended
       const int f = use_before ? offset - k + j : offset + L + j; // the frame a lap before (after) it
       const RootPose& sr = whole.root[static_cast<std::size_t>(f)];
-      const Eigen::Isometry3d placed = (use_before ? one_lap : one_lap.inverse()) * pose_of(sr);
+      const Eigen::Isometry3d placed = (use_before ? one_lap : one_lap.inverse()) * floor_pose(sr);
       const double w = use_before ? blend_weight(j, k, o.ease) : 1 - blend_weight(j, k, o.ease);
       pairs.push_back({&cycle, t, &cycle.local[static_cast<std::size_t>(t)], frame_name(cycle, t),
                        &whole.local[static_cast<std::size_t>(f)], frame_name(whole, f), root_of(placed, sr.position.z()), w});
@@ -337,7 +334,7 @@ MotionGraph blend_graph(const BlendOptions& o) {
     const int m = t.frames;
     std::vector<Pair> pairs;
     // A[a + 1] is where X[0] plays; X's frames from 0 on are blended with A's from a + 1 on.
-    const Eigen::Isometry3d into_x = pose_of(X.root.front()) * lap(A, a + 1).pose.inverse();
+    const Eigen::Isometry3d into_x = floor_pose(X.root.front()) * lap(A, a + 1).pose.inverse();
     const int k_in = std::min(m / 2, frames_for(A, a, X, 0));
     for (int j = 0, k = k_in; j < k; ++j) {
       const Lap l = lap(A, a + 1 + j);
