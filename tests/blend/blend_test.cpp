@@ -13,6 +13,7 @@
 #include "libshared/context.h"
 #include "libshared/error.h"
 #include "libshared/octahedral_representative.h"
+#include "libshared/stats.h"
 
 #include <gtest/gtest.h>
 
@@ -163,6 +164,36 @@ TEST(Blend, RootMotionFlowsRoundTheLoop) {
     steps.push_back((walk.root[static_cast<std::size_t>(f) + 1].position - walk.root[static_cast<std::size_t>(f)].position).norm());
   const double typical = steps[steps.size() / 2];
   for (double s : steps) EXPECT_NEAR(s, typical, 0.5 * typical);
+}
+
+// --blend-frames auto gives a join as many frames as its hard cut needs: the kick ends far from the idle's
+// pose (its cut is ten times the idle's own motion), the walk flows into walk-jog (about once).
+TEST(Blend, AutoLengthGrowsWithTheGap) {
+  const fs::path dir = scratch() / "auto";
+  fs::create_directories(dir);
+  for (const char* name : {"idle", "kick"})
+    graph::testing::write_synth_clip(studio(), synth::make_motion(studio().actor, name, 1), 17,
+                                     (dir / (std::string(name) + ".avi")).string());
+  graph::GraphOptions g;
+  g.inputs = {(dir / "idle.avi").string(), (dir / "kick.avi").string()};
+  g.one_shot = {"kick"};
+  g.output = (dir / "clips.json").string();
+  write_motion_graph(graph::build_motion_graph(g), g.output);
+  auto lengths = [](const std::string& input, const std::string& output, const std::string& transition) {
+    BlendOptions o;
+    o.input = input;
+    o.output = output;
+    o.blend_frames = 0;
+    blend_graph(o);
+    return stats()["blend"][transition]["blended"].get<std::vector<int>>();
+  };
+  const std::vector<int> kick = lengths(g.output, (dir / "auto.json").string(), "kick");
+  const std::vector<int> walk_jog = lengths(graph_found().string(), (scratch() / "auto.json").string(), "walk-jog");
+  std::printf("auto: kick leads in over %d frames and out over %d; walk-jog over %d and %d\n", kick[0], kick[1], walk_jog[0],
+              walk_jog[1]);
+  EXPECT_GT(kick[1], 5);
+  EXPECT_LE(walk_jog[0], 5);
+  EXPECT_GT(kick[1], walk_jog[0]);
 }
 
 TEST(Blend, SameBytesWhateverTheThreads) {
