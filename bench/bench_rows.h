@@ -39,18 +39,6 @@ struct Clock {
   }
 };
 
-inline MeshArrays read_mesh_arrays(const std::string& path) {
-  RawMesh raw = read_raw_mesh(path);
-  MeshArrays t;
-  t.V.resize(static_cast<Eigen::Index>(raw.points.size()), 3);
-  t.F.resize(static_cast<Eigen::Index>(raw.faces.size()), 3);
-  for (std::size_t i = 0; i < raw.points.size(); ++i)
-    t.V.row(static_cast<Eigen::Index>(i)) << raw.points[i][0], raw.points[i][1], raw.points[i][2];
-  for (std::size_t f = 0; f < raw.faces.size(); ++f)
-    t.F.row(static_cast<Eigen::Index>(f)) << raw.faces[f][0], raw.faces[f][1], raw.faces[f][2];
-  return t;
-}
-
 inline double surface_area(const MeshArrays& t) {
   double total = 0;
   for (Eigen::Index f = 0; f < t.F.rows(); ++f) {

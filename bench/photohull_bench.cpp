@@ -76,7 +76,7 @@ int frame(const std::string& name, const std::string& dir, const std::string& mo
 }
 
 int ghost(const std::string& name, const std::string& mesh_path, const std::string& truth_path) {
-  const gv::MeshArrays mesh = gv::bench::read_mesh_arrays(mesh_path), truth = gv::bench::read_mesh_arrays(truth_path);
+  const gv::MeshArrays mesh = gv::read_raw_mesh(mesh_path), truth = gv::read_raw_mesh(truth_path);
   constexpr int n = 200000;
   const double area = gv::bench::surface_area(mesh);
   const Eigen::MatrixX3d Q = gv::bench::area_samples(mesh, n);

@@ -71,7 +71,7 @@ void print_distances(const std::string& name, const std::vector<double>& d) {
 }
 
 int distance(const std::string& name, const std::string& mesh, const std::string& truth) {
-  const gv::MeshArrays a = gv::bench::read_mesh_arrays(mesh), b = gv::bench::read_mesh_arrays(truth);
+  const gv::MeshArrays a = gv::read_raw_mesh(mesh), b = gv::read_raw_mesh(truth);
   print_distances(name + "/mesh_to_truth", distances_mm(a, b));
   print_distances(name + "/truth_to_mesh", distances_mm(b, a));
   return 0;

@@ -32,12 +32,13 @@ using gv::sphmap::Vec3;
 
 int quality(const std::string& mesh_path, const std::string& sphere_path) {
   Mesh mesh = gv::read_mesh(mesh_path);
-  gv::RawMesh reference = gv::read_raw_mesh(sphere_path);
-  if (reference.points.size() != mesh.n_vertices())
-    throw gv::Error(sphere_path, std::to_string(reference.points.size()) + " vertices, the mesh has " +
+  const gv::MeshArrays reference = gv::read_raw_mesh(sphere_path);
+  if (static_cast<std::size_t>(reference.V.rows()) != mesh.n_vertices())
+    throw gv::Error(sphere_path, std::to_string(reference.V.rows()) + " vertices, the mesh has " +
                                      std::to_string(mesh.n_vertices()));
   std::vector<Vec3> sphere;
-  for (auto& p : reference.points) sphere.push_back(p.normalized());
+  for (Eigen::Index v = 0; v < reference.V.rows(); ++v)
+    sphere.push_back(Vec3(reference.V(v, 0), reference.V(v, 1), reference.V(v, 2)).normalized());
   gv::sphmap::MapQuality q = gv::sphmap::map_quality(mesh, sphere);
   nlohmann::ordered_json out = {{"faces", mesh.n_faces()},
                                 {"flipped", q.embedding.folded},

@@ -251,7 +251,15 @@ std::uint64_t min_element_bytes(const Element& element, Encoding encoding) {
 
 std::string vertex_name(std::size_t v) { return "vertex " + std::to_string(v); }
 
-void check_vertices(const std::string& path, const RawMesh& mesh) {
+// What a reader gathers, in lists it can grow (an OBJ's counts are not known before its end, a polygon
+// adds as many triangles as it has corners less two); read_raw_mesh hands them on as MeshArrays.
+struct MeshLists {
+  std::vector<OpenMesh::Vec3d> points, normals, sphere, material;
+  std::vector<OpenMesh::Vec3uc> colours;
+  std::vector<std::array<int, 3>> faces;
+};
+
+void check_vertices(const std::string& path, const MeshLists& mesh) {
   for (std::size_t v = 0; v < mesh.points.size(); ++v) {
     const auto& p = mesh.points[v];
     if (!std::isfinite(p[0]) || !std::isfinite(p[1]) || !std::isfinite(p[2]))
@@ -277,7 +285,7 @@ long long vertex_index(const std::string& path, double v, const std::string& whe
 }
 
 // Splits a polygon into a fan after checking its indices against the vertex count.
-void add_polygon(const std::string& path, RawMesh& mesh, std::size_t face, const std::vector<long long>& ids) {
+void add_polygon(const std::string& path, MeshLists& mesh, std::size_t face, const std::vector<long long>& ids) {
   std::string name = "face " + std::to_string(face);
   if (ids.size() < 3) throw Error(path, name + " has " + std::to_string(ids.size()) + " vertices");
   for (std::size_t i = 0; i < ids.size(); ++i) {
@@ -292,7 +300,7 @@ void add_polygon(const std::string& path, RawMesh& mesh, std::size_t face, const
     mesh.faces.push_back({static_cast<int>(ids[0]), static_cast<int>(ids[i]), static_cast<int>(ids[i + 1])});
 }
 
-RawMesh read_ply(const std::string& path, const std::string& data) {
+MeshLists read_ply(const std::string& path, const std::string& data) {
   Header header = parse_header(path, data);
   std::uint64_t budget = data.size() - header.body;
   for (auto& element : header.elements) {
@@ -319,7 +327,7 @@ RawMesh read_ply(const std::string& path, const std::string& data) {
        s = triple("sx", "sy", "sz"), m = triple("mx", "my", "mz");
   if (rgb[0] < 0) rgb = triple("r", "g", "b");
 
-  RawMesh mesh;
+  MeshLists mesh;
   BodyReader body(path, data, header);
   std::vector<double> values;
   std::vector<long long> ids;
@@ -396,9 +404,9 @@ double text_number(const std::string& path, std::istringstream& words, const std
 }
 
 // OBJ: `v x y z`, `vn`, and `f a a/b a/b/c a//c ...` with 1-based or negative indices; the rest is skipped.
-RawMesh read_obj(const std::string& path, const std::string& data) {
+MeshLists read_obj(const std::string& path, const std::string& data) {
   if (data.find('\0') != std::string::npos) throw Error(path, "not an OBJ file" + file_kind_note(data));
-  RawMesh mesh;
+  MeshLists mesh;
   std::vector<OpenMesh::Vec3d> corner_normals;
   std::istringstream lines(data);
   std::string line;
@@ -433,7 +441,7 @@ RawMesh read_obj(const std::string& path, const std::string& data) {
 }
 
 // OFF: `OFF`, then `V F E`, V lines of x y z, F lines of `n i j k ...` (a colour after them is skipped).
-RawMesh read_off(const std::string& path, const std::string& data) {
+MeshLists read_off(const std::string& path, const std::string& data) {
   std::istringstream words(data);
   std::string magic;
   words >> magic;
@@ -442,7 +450,7 @@ RawMesh read_off(const std::string& path, const std::string& data) {
   text_number(path, words, "OFF counts");
   if (v < 0 || f < 0 || v != std::floor(v) || f != std::floor(f) || v + f > static_cast<double>(data.size()))
     throw Error(path, "OFF counts " + std::to_string(v) + " " + std::to_string(f) + " do not fit the file");
-  RawMesh mesh;
+  MeshLists mesh;
   mesh.points.resize(static_cast<std::size_t>(v));
   for (std::size_t i = 0; i < mesh.points.size(); ++i)
     for (int k = 0; k < 3; ++k) mesh.points[i][k] = text_number(path, words, vertex_name(i));
@@ -470,8 +478,8 @@ std::string lower_extension(const std::string& path) {
 }
 
 // Why OpenMesh refused a face, counted on the whole face list.
-std::string refusal(const RawMesh& raw) {
-  MeshTopology t = mesh_topology(static_cast<long>(raw.points.size()), raw.faces);
+std::string refusal(const MeshArrays& raw) {
+  MeshTopology t = mesh_topology(raw);
   if (t.non_manifold_edges > 0)
     return std::to_string(t.non_manifold_edges) + " non-manifold edges (shared by more than two faces)";
   if (t.non_manifold_vertices > 0)
@@ -484,114 +492,119 @@ void write_le(std::ostream& out, double v) {
   out.write(reinterpret_cast<const char*>(&v), sizeof v);
 }
 
-const OpenMesh::VPropHandleT<OpenMesh::Vec3d>* find_vec3d(const Mesh& mesh, const char* name,
-                                                         OpenMesh::VPropHandleT<OpenMesh::Vec3d>& handle) {
-  return mesh.get_property_handle(handle, name) ? &handle : nullptr;
+Eigen::MatrixX3d matrix(const std::vector<OpenMesh::Vec3d>& values) {
+  Eigen::MatrixX3d out(static_cast<Eigen::Index>(values.size()), 3);
+  for (std::size_t v = 0; v < values.size(); ++v) out.row(static_cast<Eigen::Index>(v)) << values[v][0], values[v][1], values[v][2];
+  return out;
 }
+
+MeshArrays arrays(const MeshLists& lists) {
+  MeshArrays out;
+  out.V = matrix(lists.points);
+  out.N = matrix(lists.normals);
+  out.S = matrix(lists.sphere);
+  out.M = matrix(lists.material);
+  out.C.resize(static_cast<Eigen::Index>(lists.colours.size()), 3);
+  for (std::size_t v = 0; v < lists.colours.size(); ++v)
+    for (int k = 0; k < 3; ++k) out.C(static_cast<Eigen::Index>(v), k) = lists.colours[v][k] / 255.0f;
+  out.F.resize(static_cast<Eigen::Index>(lists.faces.size()), 3);
+  for (std::size_t f = 0; f < lists.faces.size(); ++f)
+    for (int k = 0; k < 3; ++k) out.F(static_cast<Eigen::Index>(f), k) = lists.faces[f][static_cast<std::size_t>(k)];
+  return out;
+}
+
+// Normals count as present only when each is a unit vector or zero (a vertex of degenerate faces) and
+// one at least is a unit vector: a mesh built without update_normals() holds uninitialised ones.
+bool unit_normals(const Eigen::MatrixX3d& N) {
+  bool unit_seen = false;
+  for (Eigen::Index v = 0; v < N.rows(); ++v) {
+    const double length2 = N.row(v).squaredNorm();
+    const bool unit = std::abs(length2 - 1) < 1e-6;
+    if (!(unit || length2 == 0)) return false;
+    unit_seen = unit_seen || unit;
+  }
+  return unit_seen;
+}
+
+unsigned char byte(float x) { return static_cast<unsigned char>(std::lround(std::clamp(x, 0.0f, 1.0f) * 255)); }
 
 } // namespace
 
-MeshContents RawMesh::contents() const {
+MeshContents mesh_contents(const MeshArrays& mesh) {
   MeshContents c;
-  c.normals = !normals.empty();
-  c.colours = !colours.empty();
-  c.sphere = !sphere.empty();
-  c.material = !material.empty();
+  c.normals = mesh.N.rows() > 0;
+  c.colours = mesh.C.rows() > 0;
+  c.sphere = mesh.S.rows() > 0;
+  c.material = mesh.M.rows() > 0;
   return c;
 }
 
-RawMesh read_raw_mesh(const std::string& path) {
+MeshArrays read_raw_mesh(const std::string& path) {
   std::string data = read_file(path);
   std::string ext = lower_extension(path);
-  if (ext == ".obj") return read_obj(path, data);
-  if (ext == ".off") return read_off(path, data);
-  return read_ply(path, data);
+  if (ext == ".obj") return arrays(read_obj(path, data));
+  if (ext == ".off") return arrays(read_off(path, data));
+  return arrays(read_ply(path, data));
 }
 
 Mesh read_mesh(const std::string& path, MeshContents* contents) {
-  RawMesh raw = read_raw_mesh(path);
+  MeshArrays raw = read_raw_mesh(path);
   silence_openmesh();
-  Mesh mesh;
-  mesh.reserve(raw.points.size(), raw.faces.size() * 3 / 2, raw.faces.size());
-  for (auto& p : raw.points) mesh.add_vertex(p);
-  for (auto& f : raw.faces) {
-    auto face = mesh.add_face(Mesh::VertexHandle(f[0]), Mesh::VertexHandle(f[1]), Mesh::VertexHandle(f[2]));
-    if (!face.is_valid()) throw Error(path, "OpenMesh cannot hold this mesh: " + refusal(raw));
-  }
-  if (!raw.normals.empty()) {
-    for (auto v : mesh.vertices()) mesh.set_normal(v, raw.normals[v.idx()]);
-    mesh.update_face_normals();
-  } else {
-    mesh.update_normals();
-  }
-  for (std::size_t v = 0; v < raw.colours.size(); ++v) mesh.set_color(Mesh::VertexHandle(static_cast<int>(v)), raw.colours[v]);
-  auto attach = [&](const std::vector<OpenMesh::Vec3d>& values, const char* name) {
-    if (values.empty()) return;
-    OpenMesh::VPropHandleT<OpenMesh::Vec3d> handle;
-    mesh.add_property(handle, name);
-    mesh.property(handle).set_persistent(true);
-    for (auto v : mesh.vertices()) mesh.property(handle, v) = values[v.idx()];
-  };
-  attach(raw.sphere, kSphereProperty);
-  attach(raw.material, kMaterialProperty);
-  if (contents) *contents = raw.contents();
+  bool refused = false;
+  Mesh mesh = mesh_from_arrays(raw, &refused);
+  if (refused) throw Error(path, "OpenMesh cannot hold this mesh: " + refusal(raw));
+  if (contents) *contents = mesh_contents(raw);
   return mesh;
 }
 
 void write_mesh(const Mesh& mesh, const std::string& path, bool colours) {
-  // Deleted elements (after a decimation without garbage collection) are left out and the rest renumbered.
-  std::vector<int> index(mesh.n_vertices(), -1);
-  std::vector<Mesh::VertexHandle> kept;
-  for (auto v : mesh.vertices()) {
-    index[v.idx()] = static_cast<int>(kept.size());
-    kept.push_back(v);
-  }
-  std::vector<Mesh::FaceHandle> faces(mesh.faces().begin(), mesh.faces().end());
-
-  // A mesh built without update_normals() holds uninitialised normals, so they count as present only
-  // when each is a unit vector or zero (a vertex of degenerate faces) and one at least is a unit vector.
-  bool have_normals = false, bad_normal = false;
-  for (auto v : kept) {
-    double length2 = mesh.normal(v).sqrnorm();
-    bool unit = std::abs(length2 - 1) < 1e-6;
-    bad_normal = bad_normal || !(unit || length2 == 0);
-    have_normals = have_normals || unit;
-  }
-  have_normals = have_normals && !bad_normal;
-  Mesh with_normals;
-  const Mesh* normals = &mesh;
-  if (!have_normals) {
-    with_normals = mesh;
+  // mesh_arrays leaves deleted elements (after a decimation without garbage collection) out and
+  // renumbers the rest. Normals are recomputed on the mesh itself, whose vertex rings give the order in
+  // which face normals are summed.
+  MeshArrays arrays = mesh_arrays(mesh);
+  if (!unit_normals(arrays.N)) {
+    Mesh with_normals = mesh;
     with_normals.update_normals();
-    normals = &with_normals;
+    arrays.N = mesh_arrays(with_normals).N;
   }
-  OpenMesh::VPropHandleT<OpenMesh::Vec3d> sphere_handle, material_handle;
-  auto sphere = find_vec3d(mesh, kSphereProperty, sphere_handle);
-  auto material = find_vec3d(mesh, kMaterialProperty, material_handle);
+  write_mesh(arrays, path, colours);
+}
+
+void write_mesh(const MeshArrays& mesh, const std::string& path, bool colours) {
+  Eigen::MatrixX3d recomputed;
+  const Eigen::MatrixX3d* normals = &mesh.N;
+  if (!unit_normals(mesh.N)) {
+    MeshArrays without = mesh;
+    without.N.resize(0, 3);
+    recomputed = mesh_arrays(mesh_from_arrays(without)).N;
+    normals = &recomputed;
+  }
+  const bool sphere = mesh.S.rows() > 0, material = mesh.M.rows() > 0;
 
   std::string comment = provenance();
   std::replace_if(comment.begin(), comment.end(), [](char c) { return c == '\n' || c == '\r'; }, ' ');
   std::ostringstream out;
-  out << "ply\nformat binary_little_endian 1.0\ncomment " << comment << "\nelement vertex " << kept.size()
+  out << "ply\nformat binary_little_endian 1.0\ncomment " << comment << "\nelement vertex " << mesh.V.rows()
       << "\nproperty double x\nproperty double y\nproperty double z\n"
       << "property double nx\nproperty double ny\nproperty double nz\n";
   if (colours) out << "property uchar red\nproperty uchar green\nproperty uchar blue\n";
   if (sphere) out << "property double sx\nproperty double sy\nproperty double sz\n";
   if (material) out << "property double mx\nproperty double my\nproperty double mz\n";
-  out << "element face " << faces.size() << "\nproperty list uchar int vertex_indices\nend_header\n";
-  for (auto v : kept) {
-    for (int k = 0; k < 3; ++k) write_le(out, mesh.point(v)[k]);
-    for (int k = 0; k < 3; ++k) write_le(out, normals->normal(v)[k]);
-    if (colours) out.write(reinterpret_cast<const char*>(mesh.color(v).data()), 3);
+  out << "element face " << mesh.F.rows() << "\nproperty list uchar int vertex_indices\nend_header\n";
+  for (Eigen::Index v = 0; v < mesh.V.rows(); ++v) {
+    for (int k = 0; k < 3; ++k) write_le(out, mesh.V(v, k));
+    for (int k = 0; k < 3; ++k) write_le(out, (*normals)(v, k));
+    if (colours)
+      for (int k = 0; k < 3; ++k) out.put(static_cast<char>(byte(mesh.C(v, k))));
     if (sphere)
-      for (int k = 0; k < 3; ++k) write_le(out, mesh.property(*sphere, v)[k]);
+      for (int k = 0; k < 3; ++k) write_le(out, mesh.S(v, k));
     if (material)
-      for (int k = 0; k < 3; ++k) write_le(out, mesh.property(*material, v)[k]);
+      for (int k = 0; k < 3; ++k) write_le(out, mesh.M(v, k));
   }
-  for (auto f : faces) {
+  for (Eigen::Index f = 0; f < mesh.F.rows(); ++f) {
     out.put(3);
-    for (auto v : mesh.fv_ccw_range(f)) {
-      std::int32_t id = index[v.idx()];
+    for (int k = 0; k < 3; ++k) {
+      std::int32_t id = mesh.F(f, k);
       out.write(reinterpret_cast<const char*>(&id), sizeof id);
     }
   }

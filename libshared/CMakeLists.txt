@@ -7,6 +7,7 @@ add_library(gv_shared STATIC
   error.cpp
   geometry_image_normals.cpp
   memory_check.cpp
+  mesh_arrays.cpp
   mesh_topology.cpp
   octahedral.cpp
   octahedral_grid.cpp

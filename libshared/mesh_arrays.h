@@ -1,8 +1,17 @@
 #pragma once
-// A mesh as the flat arrays that the Eigen-based code takes (point_mesh_distance, camera_colour):
-// V, #V×3 positions, F, #F×3 vertex indices, and N, #V×3 the vertex normals as the mesh holds them
-// (mesh_arrays fills it; arrays read from a file for V and F alone leave it empty), in the mesh's own
-// vertex and face order.
+// The one array form of a mesh (libigl's plain matrices, the attributes beside them), in the mesh's own
+// vertex and face order:
+//   V  #V×3 positions
+//   F  #F×3 vertex indices (rows of V), counter-clockwise seen from outside
+//   N  #V×3 vertex normals
+//   C  #V×3 vertex colours, RGB in [0, 1]
+//   S  #V×3 the "sphere" property: the spherical embedding, a unit vector per vertex (gv-sphmap's)
+//   M  #V×3 the "material" property: where the point sits on gv-synth's actor in its rest pose
+// An attribute the mesh lacks has no rows. mesh_arrays and mesh_from_arrays are the one conversion to and
+// from the OpenMesh Mesh (libshared/mesh.h), and the one place that knows its named properties.
+//
+//   MeshArrays a = mesh_arrays(mesh);        // deleted elements left out, the rest renumbered
+//   Mesh back = mesh_from_arrays(a);         // the same mesh, N recomputed when a.N is empty
 #include "libshared/mesh.h"
 
 #include <Eigen/Core>
@@ -13,24 +22,19 @@ struct MeshArrays {
   Eigen::MatrixX3d V;
   Eigen::MatrixX3i F;
   Eigen::MatrixX3d N;
+  Eigen::MatrixX3f C;
+  Eigen::MatrixX3d S;
+  Eigen::MatrixX3d M;
 };
 
-inline MeshArrays mesh_arrays(const Mesh& mesh) {
-  MeshArrays out;
-  out.V.resize(static_cast<Eigen::Index>(mesh.n_vertices()), 3);
-  out.N.resize(static_cast<Eigen::Index>(mesh.n_vertices()), 3);
-  for (auto v : mesh.vertices()) {
-    const auto& p = mesh.point(v);
-    out.V.row(v.idx()) << p[0], p[1], p[2];
-    const auto& n = mesh.normal(v);
-    out.N.row(v.idx()) << n[0], n[1], n[2];
-  }
-  out.F.resize(static_cast<Eigen::Index>(mesh.n_faces()), 3);
-  for (auto f : mesh.faces()) {
-    int k = 0;
-    for (auto v : mesh.fv_range(f)) out.F(f.idx(), k++) = v.idx();
-  }
-  return out;
-}
+// V, F, N and C always (a Mesh holds normals and colours), S and M when the mesh has those properties.
+// Colours are the bytes over 255.
+MeshArrays mesh_arrays(const Mesh& mesh);
+
+// The Mesh of the arrays: N as given (face normals from them) or computed when N is empty, C rounded to
+// bytes when given, S and M as persistent "sphere" and "material" properties when given. A face OpenMesh
+// cannot hold (a non-manifold edge or vertex, an orientation against its neighbours) leaves `refused`
+// true (when given) and is left out.
+Mesh mesh_from_arrays(const MeshArrays& arrays, bool* refused = nullptr);
 
 } // namespace gv

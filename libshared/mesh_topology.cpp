@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <numeric>
+#include <vector>
 #include <utility>
 
 namespace gv {
@@ -28,12 +29,12 @@ Edge undirected(int a, int b) { return a < b ? Edge(a, b) : Edge(b, a); }
 
 // The faces around a vertex form one fan on a manifold; more than one fan is a non-manifold vertex.
 // Two faces around v are in the same fan when they share an edge (v, w) that has exactly two faces.
-long count_fans(int v, const std::vector<int>& around, const std::vector<std::array<int, 3>>& faces,
+long count_fans(int v, const std::vector<int>& around, const Eigen::MatrixX3i& F,
                 const std::vector<Edge>& edges, const std::vector<int>& multiplicity) {
   std::vector<std::pair<int, std::size_t>> spokes; // (other vertex w, index of the face in `around`)
   for (std::size_t i = 0; i < around.size(); ++i)
-    for (int w : faces[around[i]])
-      if (w != v) spokes.emplace_back(w, i);
+    for (int k = 0; k < 3; ++k)
+      if (const int w = F(around[i], k); w != v) spokes.emplace_back(w, i);
   std::sort(spokes.begin(), spokes.end());
   DisjointSets fans(around.size());
   for (std::size_t i = 0; i < spokes.size();) {
@@ -50,15 +51,17 @@ long count_fans(int v, const std::vector<int>& around, const std::vector<std::ar
 
 } // namespace
 
-MeshTopology mesh_topology(long vertex_count, const std::vector<std::array<int, 3>>& faces) {
+MeshTopology mesh_topology(const MeshArrays& mesh) {
+  const Eigen::MatrixX3i& F = mesh.F;
+  const long vertex_count = static_cast<long>(mesh.V.rows());
   MeshTopology t;
   t.vertices = vertex_count;
-  t.faces = static_cast<long>(faces.size());
+  t.faces = static_cast<long>(F.rows());
 
   std::vector<Edge> all;
-  all.reserve(faces.size() * 3);
-  for (auto& f : faces)
-    for (int k = 0; k < 3; ++k) all.push_back(undirected(f[k], f[(k + 1) % 3]));
+  all.reserve(static_cast<std::size_t>(F.rows()) * 3);
+  for (Eigen::Index f = 0; f < F.rows(); ++f)
+    for (int k = 0; k < 3; ++k) all.push_back(undirected(F(f, k), F(f, (k + 1) % 3)));
   std::sort(all.begin(), all.end());
   std::vector<Edge> edges;
   std::vector<int> multiplicity;
@@ -93,10 +96,10 @@ MeshTopology mesh_topology(long vertex_count, const std::vector<std::array<int, 
 
   DisjointSets pieces(vertex_count);
   std::vector<std::vector<int>> around(vertex_count);
-  for (std::size_t f = 0; f < faces.size(); ++f) {
-    pieces.join(faces[f][0], faces[f][1]);
-    pieces.join(faces[f][0], faces[f][2]);
-    for (int v : faces[f]) around[v].push_back(static_cast<int>(f));
+  for (Eigen::Index f = 0; f < F.rows(); ++f) {
+    pieces.join(F(f, 0), F(f, 1));
+    pieces.join(F(f, 0), F(f, 2));
+    for (int k = 0; k < 3; ++k) around[F(f, k)].push_back(static_cast<int>(f));
   }
   long used = 0;
   for (long v = 0; v < vertex_count; ++v) {
@@ -106,27 +109,13 @@ MeshTopology mesh_topology(long vertex_count, const std::vector<std::array<int, 
     }
     ++used;
     t.components += pieces.find(v) == static_cast<std::size_t>(v);
-    if (count_fans(static_cast<int>(v), around[v], faces, edges, multiplicity) > 1) ++t.non_manifold_vertices;
+    if (count_fans(static_cast<int>(v), around[v], F, edges, multiplicity) > 1) ++t.non_manifold_vertices;
   }
   t.euler = used - t.edges + t.faces;
   t.genus = (2 * t.components - t.euler - t.boundary_loops) / 2;
   return t;
 }
 
-MeshTopology mesh_topology(const Mesh& mesh) {
-  std::vector<int> index(mesh.n_vertices(), -1);
-  int kept = 0;
-  for (auto v : mesh.vertices()) index[v.idx()] = kept++;
-  std::vector<std::array<int, 3>> faces;
-  faces.reserve(mesh.n_faces());
-  for (auto f : mesh.faces()) {
-    std::array<int, 3> face{};
-    int k = 0;
-    for (auto v : mesh.fv_ccw_range(f))
-      if (k < 3) face[k++] = index[v.idx()];
-    faces.push_back(face);
-  }
-  return mesh_topology(kept, faces);
-}
+MeshTopology mesh_topology(const Mesh& mesh) { return mesh_topology(mesh_arrays(mesh)); }
 
 } // namespace gv

@@ -2,9 +2,7 @@
 // What gv-info reports of a mesh and what gv-sphmap checks before it maps one: counts, manifoldness,
 // boundary loops, connected components, Euler characteristic and genus.
 #include "libshared/mesh.h"
-
-#include <array>
-#include <vector>
+#include "libshared/mesh_arrays.h"
 
 namespace gv {
 
@@ -25,7 +23,7 @@ struct MeshTopology {
 // The topology of an OpenMesh mesh (deleted elements left out). Such a mesh cannot hold an edge with
 // more than two faces, so non_manifold_edges is 0 here; the overload below finds them.
 MeshTopology mesh_topology(const Mesh& mesh);
-// The same on a raw face list: #F triangles indexing `vertex_count` vertices, as a file holds them.
-MeshTopology mesh_topology(long vertex_count, const std::vector<std::array<int, 3>>& faces);
+// The same on the arrays (V and F only), as a file holds them: edges with more than two faces are found.
+MeshTopology mesh_topology(const MeshArrays& mesh);
 
 } // namespace gv

@@ -176,7 +176,7 @@ TEST(Mesh, BadFilesGiveOneReason) {
   testgen("non-manifold-ply " + dir / "fins.ply");
   EXPECT_EQ(error_of(dir / "fins.ply"),
             "OpenMesh cannot hold this mesh: 3 non-manifold edges (shared by more than two faces)");
-  EXPECT_EQ(gv::read_raw_mesh(dir / "fins.ply").faces.size(), 7u);
+  EXPECT_EQ(gv::read_raw_mesh(dir / "fins.ply").F.rows(), 7);
 
   const std::string head = "ply\nformat ascii 1.0\nelement vertex 3\nproperty double x\nproperty double y\n"
                            "property double z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n"

@@ -7,7 +7,7 @@ gv_add_unit_test(test_libshared SOURCES
   LIBS gv_cli
 )
 gv_add_unit_test(test_camera SOURCES camera_test.cpp LIBS opencv_core opencv_calib3d)
-gv_add_unit_test(test_mesh_topology SOURCES mesh_topology_test.cpp LIBS gv_format_mesh)
+gv_add_unit_test(test_mesh_topology SOURCES mesh_topology_test.cpp mesh_arrays_test.cpp LIBS gv_format_mesh)
 add_dependencies(test_mesh_topology gv-testgen)
 gv_add_unit_test(test_octahedral SOURCES octahedral_test.cpp geometry_image_normals_test.cpp octahedral_grid_test.cpp
   octahedral_pyramid_test.cpp canonical_directions_test.cpp)

@@ -18,9 +18,9 @@ gv::MeshTopology generated(const std::string& kind) {
   std::string path = (dir / (kind + ".ply")).string();
   std::string command = std::string(GV_BINARY_DIR) + "/bin/gv-testgen mesh " + kind + " " + path;
   EXPECT_EQ(std::system(command.c_str()), 0) << command;
-  gv::RawMesh raw = gv::read_raw_mesh(path);
+  gv::MeshArrays raw = gv::read_raw_mesh(path);
   fs::remove_all(dir);
-  return gv::mesh_topology(static_cast<long>(raw.points.size()), raw.faces);
+  return gv::mesh_topology(raw);
 }
 
 } // namespace
@@ -66,9 +66,11 @@ TEST(MeshTopology, FinsAreNonManifoldEdges) {
 
 // Two tetrahedra sharing one vertex: edge-manifold, but that vertex has two fans.
 TEST(MeshTopology, BowtieVertex) {
-  std::vector<std::array<int, 3>> faces = {{0, 2, 1}, {0, 1, 3}, {0, 3, 2}, {1, 2, 3},
-                                           {0, 5, 4}, {0, 4, 6}, {0, 6, 5}, {4, 5, 6}};
-  auto t = gv::mesh_topology(8, faces);
+  gv::MeshArrays mesh;
+  mesh.V = Eigen::MatrixX3d::Zero(8, 3);
+  mesh.F.resize(8, 3);
+  mesh.F << 0, 2, 1, 0, 1, 3, 0, 3, 2, 1, 2, 3, 0, 5, 4, 0, 4, 6, 0, 6, 5, 4, 5, 6;
+  auto t = gv::mesh_topology(mesh);
   EXPECT_EQ(t.non_manifold_edges, 0);
   EXPECT_EQ(t.non_manifold_vertices, 1);
   EXPECT_EQ(t.isolated_vertices, 1);

@@ -28,7 +28,7 @@ gv::VoxelGrid cube_grid(int n, double voxel, const std::function<float(const Eig
 
 gv::MeshTopology surface_topology(const gv::VoxelGrid& g) {
   const gv::TriangleSoup soup = gv::marching_cubes(g, 0.5f);
-  return gv::mesh_topology(static_cast<long>(soup.vertices.size()), soup.triangles);
+  return gv::mesh_topology(gv::soup_arrays(soup));
 }
 
 long solid_voxels(const gv::VoxelGrid& g) {

@@ -103,7 +103,7 @@ TEST(Material, CarriedAndTakenFromTruth) {
 
   const fs::path truth = fs::temp_directory_path() / ("gv-remesh-material-" + std::to_string(getpid()) + ".ply");
   write_mesh(frame, truth.string());
-  const RawMesh raw = read_raw_mesh(truth.string());
+  const MeshArrays raw = read_raw_mesh(truth.string());
   fs::remove(truth);
   GeometryImage taken = image;
   const std::vector<std::size_t> phantoms = {32 * 65 + 32, 20 * 65 + 40, 40 * 65 + 12};

@@ -66,10 +66,13 @@ int ellipsoid(const std::vector<std::string>& args) {
 int sphere_obj(const std::vector<std::string>& args) {
   if (args.size() != 3) throw std::runtime_error("usage: gv-testgen sphere-obj MESH.obj SPHERE.obj OUT.ply");
   Mesh mesh = gv::read_mesh(args[0]);
-  gv::RawMesh sphere = gv::read_raw_mesh(args[1]);
-  if (sphere.points.size() != mesh.n_vertices()) throw std::runtime_error(args[1] + ": vertex count differs");
+  const gv::MeshArrays sphere = gv::read_raw_mesh(args[1]);
+  if (static_cast<std::size_t>(sphere.V.rows()) != mesh.n_vertices()) throw std::runtime_error(args[1] + ": vertex count differs");
   auto handle = sphere_handle(mesh);
-  for (auto v : mesh.vertices()) mesh.property(handle, v) = sphere.points[static_cast<std::size_t>(v.idx())].normalized();
+  for (auto v : mesh.vertices()) {
+    const auto p = sphere.V.row(v.idx());
+    mesh.property(handle, v) = OpenMesh::Vec3d(p[0], p[1], p[2]).normalized();
+  }
   gv::write_mesh(mesh, args[2], false);
   return 0;
 }

@@ -64,23 +64,24 @@ double triangle_area(const OpenMesh::Vec3d& a, const OpenMesh::Vec3d& b, const O
 }
 
 Json describe_mesh(const std::string& path) {
-  RawMesh mesh = read_raw_mesh(path);
+  MeshArrays mesh = read_raw_mesh(path);
+  auto point = [&](Eigen::Index v) { return OpenMesh::Vec3d(mesh.V(v, 0), mesh.V(v, 1), mesh.V(v, 2)); };
   std::string ext = fs::path(path).extension().string();
   std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::toupper(c); });
   Json d = {{"kind", "mesh"}, {"format", ext == ".OBJ" || ext == ".OFF" ? ext.substr(1) : "PLY"}};
-  MeshTopology t = mesh_topology(static_cast<long>(mesh.points.size()), mesh.faces);
+  MeshTopology t = mesh_topology(mesh);
   d["vertices"] = t.vertices;
   d["faces"] = t.faces;
   d["edges"] = t.edges;
-  if (!mesh.points.empty()) {
-    OpenMesh::Vec3d lo = mesh.points[0], hi = mesh.points[0];
-    for (auto& p : mesh.points) {
-      lo.minimize(p);
-      hi.maximize(p);
+  if (mesh.V.rows() > 0) {
+    OpenMesh::Vec3d lo = point(0), hi = point(0);
+    for (Eigen::Index v = 0; v < mesh.V.rows(); ++v) {
+      lo.minimize(point(v));
+      hi.maximize(point(v));
     }
     d["bounds"] = {{"min", triple(lo)}, {"max", triple(hi)}};
   }
-  MeshContents c = mesh.contents();
+  MeshContents c = mesh_contents(mesh);
   d["normals"] = yes_no(c.normals);
   d["colours"] = yes_no(c.colours);
   d["sphere"] = yes_no(c.sphere);
@@ -96,10 +97,10 @@ Json describe_mesh(const std::string& path) {
   // The genus formula only means something on a manifold surface.
   if (t.manifold()) d["genus"] = t.genus;
   else d["genus"] = "undefined (not manifold)";
-  if (!mesh.faces.empty()) {
+  if (mesh.F.rows() > 0) {
     double smallest = std::numeric_limits<double>::infinity();
-    for (auto& f : mesh.faces)
-      smallest = std::min(smallest, triangle_area(mesh.points[f[0]], mesh.points[f[1]], mesh.points[f[2]]));
+    for (Eigen::Index f = 0; f < mesh.F.rows(); ++f)
+      smallest = std::min(smallest, triangle_area(point(mesh.F(f, 0)), point(mesh.F(f, 1)), point(mesh.F(f, 2))));
     d["smallest_face_area"] = smallest;
   }
   return d;

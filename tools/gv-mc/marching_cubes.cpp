@@ -395,4 +395,14 @@ TriangleSoup marching_cubes(const VoxelGrid& grid, float iso) {
   return soup;
 }
 
+MeshArrays soup_arrays(const TriangleSoup& soup) {
+  MeshArrays out;
+  out.V.resize(static_cast<Eigen::Index>(soup.vertices.size()), 3);
+  for (std::size_t v = 0; v < soup.vertices.size(); ++v) out.V.row(static_cast<Eigen::Index>(v)) = soup.vertices[v].transpose();
+  out.F.resize(static_cast<Eigen::Index>(soup.triangles.size()), 3);
+  for (std::size_t f = 0; f < soup.triangles.size(); ++f)
+    for (int k = 0; k < 3; ++k) out.F(static_cast<Eigen::Index>(f), k) = soup.triangles[f][static_cast<std::size_t>(k)];
+  return out;
+}
+
 } // namespace gv

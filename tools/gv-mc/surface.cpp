@@ -95,17 +95,9 @@ Mesh make_surface(const TriangleSoup& soup, const SurfaceOptions& options, Surfa
     laplacian_step(next, points, rings, options.mu);
   }
 
-  Mesh mesh;
-  mesh.reserve(points.size(), 3 * faces.size() / 2, faces.size()); // a closed surface: 3F = 2E
-  std::vector<Mesh::VertexHandle> handles;
-  handles.reserve(points.size());
-  for (const auto& p : points) handles.push_back(mesh.add_vertex(Mesh::Point(p.x(), p.y(), p.z())));
-  for (const auto& f : faces) {
-    if (!mesh.add_face(handles[f[0]], handles[f[1]], handles[f[2]]).is_valid())
-      throw Error("", "marching cubes made a non-manifold face");
-  }
-  mesh.update_face_normals();
-  mesh.update_vertex_normals();
+  bool refused = false;
+  Mesh mesh = mesh_from_arrays(soup_arrays(TriangleSoup{std::move(points), std::move(faces)}), &refused);
+  if (refused) throw Error("", "marching cubes made a non-manifold face");
   return mesh;
 }
 

@@ -126,26 +126,29 @@ SphericalMesh spherical_mesh(const Mesh& mesh, const std::string& path, bool col
 }
 
 SphericalMesh read_spherical_mesh(const std::string& path) {
-  RawMesh raw = read_raw_mesh(path);
-  if (raw.sphere.empty() || raw.normals.empty() || !closed_and_oriented(raw.points.size(), raw.faces)) {
+  MeshArrays raw = read_raw_mesh(path);
+  std::vector<std::array<int, 3>> faces(static_cast<std::size_t>(raw.F.rows()));
+  for (std::size_t f = 0; f < faces.size(); ++f)
+    for (int k = 0; k < 3; ++k) faces[f][static_cast<std::size_t>(k)] = raw.F(static_cast<Eigen::Index>(f), k);
+  if (raw.S.rows() == 0 || raw.N.rows() == 0 || !closed_and_oriented(static_cast<std::size_t>(raw.V.rows()), faces)) {
     MeshContents contents;
     Mesh mesh = read_mesh(path, &contents);
     return spherical_mesh(mesh, path, contents.colours);
   }
   SphericalMesh m;
-  const std::size_t V = raw.points.size();
+  const std::size_t V = static_cast<std::size_t>(raw.V.rows());
   m.sphere.resize(V);
   m.position.resize(V);
   m.normal.resize(V);
+  auto row = [](const Eigen::MatrixX3d& X, std::size_t v) { return OpenMesh::Vec3d(X(static_cast<Eigen::Index>(v), 0), X(static_cast<Eigen::Index>(v), 1), X(static_cast<Eigen::Index>(v), 2)); };
   for (std::size_t v = 0; v < V; ++v) {
-    m.sphere[v] = unit_sphere_direction(raw.sphere[v], v, path);
-    m.position[v] = vec(raw.points[v]);
-    m.normal[v] = unit_normal(raw.normals[v]);
+    m.sphere[v] = unit_sphere_direction(row(raw.S, v), v, path);
+    m.position[v] = vec(row(raw.V, v));
+    m.normal[v] = unit_normal(row(raw.N, v));
   }
-  for (const auto& x : raw.material) m.material.push_back(vec(x));
-  m.colour.reserve(raw.colours.size());
-  for (const auto& c : raw.colours) m.colour.emplace_back(c[0] / 255.0f, c[1] / 255.0f, c[2] / 255.0f);
-  m.faces = std::move(raw.faces);
+  for (std::size_t v = 0; v < static_cast<std::size_t>(raw.M.rows()); ++v) m.material.push_back(vec(row(raw.M, v)));
+  for (Eigen::Index v = 0; v < raw.C.rows(); ++v) m.colour.push_back(raw.C.row(v).transpose());
+  m.faces = std::move(faces);
   check_embedding(m, path);
   return m;
 }

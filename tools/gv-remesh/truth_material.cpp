@@ -27,28 +27,23 @@ Eigen::Vector3d barycentric(const Eigen::Vector3d& p, const Eigen::Vector3d& a, 
 
 } // namespace
 
-TruthMaterial material_from_truth(GeometryImage& image, const RawMesh& truth, const std::string& path, double far) {
-  if (truth.material.empty()) throw Error(path, "no \"material\" property (gv-synth's truth meshes have it)");
-  if (truth.faces.empty()) throw Error(path, "no faces");
-  Eigen::MatrixX3d V(static_cast<Eigen::Index>(truth.points.size()), 3);
-  for (std::size_t v = 0; v < truth.points.size(); ++v)
-    V.row(static_cast<Eigen::Index>(v)) << truth.points[v][0], truth.points[v][1], truth.points[v][2];
-  Eigen::MatrixX3i F(static_cast<Eigen::Index>(truth.faces.size()), 3);
-  for (std::size_t f = 0; f < truth.faces.size(); ++f)
-    F.row(static_cast<Eigen::Index>(f)) << truth.faces[f][0], truth.faces[f][1], truth.faces[f][2];
-  PointMeshDistance surface(V, F);
+TruthMaterial material_from_truth(GeometryImage& image, const MeshArrays& truth, const std::string& path, double far) {
+  if (truth.M.rows() == 0) throw Error(path, "no \"material\" property (gv-synth's truth meshes have it)");
+  if (truth.F.rows() == 0) throw Error(path, "no faces");
+  const Eigen::MatrixX3d& V = truth.V;
+  PointMeshDistance surface(V, truth.F);
 
   const std::size_t pixels = image.position.size();
   std::vector<Eigen::Vector3f> material(pixels);
   std::vector<float> distance(pixels);
   parallel_for(pixels, [&](std::size_t i) {
     auto c = surface.closest(Eigen::Vector3d(image.position[i].cast<double>()));
-    const auto& t = truth.faces[static_cast<std::size_t>(c.face)];
-    auto at = [&](int k) { return V.row(t[static_cast<std::size_t>(k)]).transpose().eval(); };
+    const Eigen::RowVector3i t = truth.F.row(c.face);
+    auto at = [&](int k) { return V.row(t[k]).transpose().eval(); };
     Eigen::Vector3d w = barycentric(c.point, at(0), at(1), at(2));
     Eigen::Vector3d m = Eigen::Vector3d::Zero();
     for (int k = 0; k < 3; ++k) {
-      const auto& x = truth.material[static_cast<std::size_t>(t[static_cast<std::size_t>(k)])];
+      const auto x = truth.M.row(t[k]);
       m += w[k] * Eigen::Vector3d(x[0], x[1], x[2]);
     }
     material[i] = m.cast<float>();

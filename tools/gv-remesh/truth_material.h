@@ -15,8 +15,8 @@ struct TruthMaterial {
 };
 
 // Sets the channels M.X M.Y M.Z and M.distance of `image`. Throws gv::Error(path, …) when `truth` has no
-// "material" property or no faces.
-TruthMaterial material_from_truth(GeometryImage& image, const RawMesh& truth, const std::string& path,
+// "material" property (no M) or no faces.
+TruthMaterial material_from_truth(GeometryImage& image, const MeshArrays& truth, const std::string& path,
                                   double far = 0.02);
 
 } // namespace gv::remesh
