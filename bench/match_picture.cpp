@@ -5,7 +5,6 @@
 // right, the third view shows the squares on the same places of the body as the first.
 #include "formats/geometry_image.h"
 #include "libshared/error.h"
-#include "libshared/octahedral.h"
 #include "libshared/surface_view.h"
 
 #include <Eigen/Geometry>
@@ -47,7 +46,10 @@ Camera front_camera(const GeometryImage& image) {
 }
 
 cv::Mat view(const GeometryImage& shape, const std::vector<Eigen::Vector3f>& colour) {
-  SurfaceView v = render_surface(front_camera(shape), shape.position, colour, octahedral_triangles(shape.size));
+  MeshArrays surface = geometry_image_arrays(shape);
+  surface.C.resize(static_cast<Eigen::Index>(colour.size()), 3);
+  for (std::size_t i = 0; i < colour.size(); ++i) surface.C.row(static_cast<Eigen::Index>(i)) = colour[i].transpose();
+  SurfaceView v = render_surface(front_camera(shape), surface);
   cv::Mat out(v.colour.size(), CV_8UC3, cv::Scalar(255, 255, 255));
   for (int r = 0; r < out.rows; ++r)
     for (int c = 0; c < out.cols; ++c)

@@ -21,7 +21,6 @@
 #include "formats/capture.h"
 #include "formats/geometry_image.h"
 #include "formats/mesh.h"
-#include "libshared/octahedral.h"
 #include "libshared/surface_view.h"
 #include "tests/remesh/synth_frame.h"
 #include "tools/gv-diff/diff.h"
@@ -109,8 +108,8 @@ int colour(const std::vector<std::string>& a) {
   for (bool leave_out : {true, false}) {
     gv::GeometryImage coloured = image;
     gv::remesh::colour_from_cameras(coloured, cameras, images, leave_out ? left_out : -1);
-    const gv::SurfaceView view = gv::render_surface(cameras[static_cast<std::size_t>(left_out)], coloured.position,
-                                                    coloured.colour, gv::octahedral_triangles(coloured.size));
+    const gv::SurfaceView view =
+        gv::render_surface(cameras[static_cast<std::size_t>(left_out)], gv::geometry_image_arrays(coloured));
     const double psnr = gv::masked_psnr(view, photo, mask);
     row(name + (leave_out ? "_left_out_psnr" : "_included_psnr"), psnr, "dB");
   }

@@ -4,6 +4,7 @@
 #include "libshared/atomic_output.h"
 #include "libshared/context.h"
 #include "libshared/error.h"
+#include "libshared/octahedral.h"
 
 #include <OpenEXR/ImfChannelList.h>
 #include <OpenEXR/ImfFrameBuffer.h>
@@ -339,6 +340,24 @@ void write_geometry_image(const GeometryImage& image, const std::string& path) {
     throw Error(path, "cannot write: " + first_line(e));
   }
   output.commit();
+}
+
+MeshArrays geometry_image_arrays(const GeometryImage& image) {
+  auto matrix = [](const std::vector<Eigen::Vector3f>& values) {
+    Eigen::MatrixX3d out(static_cast<Eigen::Index>(values.size()), 3);
+    for (std::size_t i = 0; i < values.size(); ++i) out.row(static_cast<Eigen::Index>(i)) = values[i].cast<double>().transpose();
+    return out;
+  };
+  MeshArrays out;
+  out.V = matrix(image.position);
+  out.N = matrix(image.normal);
+  out.C.resize(static_cast<Eigen::Index>(image.colour.size()), 3);
+  for (std::size_t i = 0; i < image.colour.size(); ++i) out.C.row(static_cast<Eigen::Index>(i)) = image.colour[i].transpose();
+  const std::vector<std::array<int, 3>> triangles = octahedral_triangles(image.size);
+  out.F.resize(static_cast<Eigen::Index>(triangles.size()), 3);
+  for (std::size_t f = 0; f < triangles.size(); ++f)
+    for (int k = 0; k < 3; ++k) out.F(static_cast<Eigen::Index>(f), k) = triangles[f][static_cast<std::size_t>(k)];
+  return out;
 }
 
 } // namespace gv

@@ -7,6 +7,8 @@
 // (gv-remesh of gv-synth's truth), M.distance (how far a pixel lies from the truth it took them from),
 // a match's correspondence S.X S.Y S.Z (gv-match). Any further "gv:NAME" string attribute travels in
 // `attributes` under NAME (gv-match's rotation, energy, iterations).
+#include "libshared/mesh_arrays.h"
+
 #include <Eigen/Core>
 
 #include <map>
@@ -37,6 +39,10 @@ std::vector<Eigen::Vector3f> vector_channels(const GeometryImage& image, const s
 void set_vector_channels(GeometryImage& image, const std::string& layer, const std::vector<Eigen::Vector3f>& values);
 
 GeometryImage read_geometry_image(const std::string& path);
+
+// The image's surface as a mesh's arrays: a vertex per pixel (V, and N and C when the image has them) and
+// the file's triangulation (octahedral_triangles), mirrored border pixels left as they are.
+MeshArrays geometry_image_arrays(const GeometryImage& image);
 // Writes atomically. Byte-stable for the same image.
 void write_geometry_image(const GeometryImage& image, const std::string& path);
 

@@ -1,7 +1,8 @@
 #pragma once
 // The triangle mesh every stage passes around: OpenMesh's array kernel with double positions, vertex
 // normals and colours, and status bits so that OpenMesh's decimater and garbage collection work.
-// Per-vertex extras travel as named OpenMesh properties (see formats/mesh.h for their PLY names):
+// Per-vertex extras travel as named OpenMesh properties (formats/mesh.h gives their PLY names;
+// libshared/mesh_arrays.h converts them to and from the one array form, S and M):
 //   "sphere"   OpenMesh::Vec3d  the spherical embedding (a unit vector per vertex), from gv-sphmap
 //   "material" OpenMesh::Vec3d  where the point sits on gv-synth's actor in its rest pose (ground truth)
 #include <OpenMesh/Core/Mesh/TriMesh_ArrayKernelT.hh>

@@ -8,23 +8,23 @@
 
 namespace gv {
 
-SurfaceView render_surface(const Camera& camera, const std::vector<Eigen::Vector3f>& positions,
-                           const std::vector<Eigen::Vector3f>& colours,
-                           const std::vector<std::array<int, 3>>& triangles) {
-  const std::size_t n = positions.size();
+SurfaceView render_surface(const Camera& camera, const MeshArrays& mesh) {
+  const std::size_t n = static_cast<std::size_t>(mesh.V.rows());
   std::vector<Eigen::Vector2d> xy(n, Eigen::Vector2d::Zero());
   std::vector<double> z(n);
   for (std::size_t i = 0; i < n; ++i) {
-    const Eigen::Vector3d X = positions[i].cast<double>();
+    const Eigen::Vector3d X = mesh.V.row(static_cast<Eigen::Index>(i)).transpose().cast<float>().cast<double>();
     z[i] = camera.to_camera(X).z();
     if (z[i] > 0) xy[i] = camera.project(X);
   }
+  std::vector<std::array<int, 3>> triangles(static_cast<std::size_t>(mesh.F.rows()));
   std::vector<bool> drawn(triangles.size());
   for (std::size_t f = 0; f < triangles.size(); ++f) {
-    const auto& t = triangles[f];
+    auto& t = triangles[f];
+    for (int k = 0; k < 3; ++k) t[static_cast<std::size_t>(k)] = mesh.F(static_cast<Eigen::Index>(f), k);
     drawn[f] = z[static_cast<std::size_t>(t[0])] > 0 && z[static_cast<std::size_t>(t[1])] > 0 && z[static_cast<std::size_t>(t[2])] > 0;
   }
-  const Raster raster(camera.width, camera.height, std::move(xy), std::move(z), triangles, drawn);
+  const Raster raster(camera.width, camera.height, std::move(xy), std::move(z), std::move(triangles), drawn);
   SurfaceView view;
   view.colour = cv::Mat(camera.height, camera.width, CV_32FC3, cv::Scalar::all(0));
   view.covered = cv::Mat(camera.height, camera.width, CV_8U, cv::Scalar(0));
@@ -34,31 +34,15 @@ SurfaceView render_surface(const Camera& camera, const std::vector<Eigen::Vector
       if (f < 0) continue;
       const auto& t = raster.corners(f);
       const Eigen::Vector3f w = raster.weights(x, y).cast<float>();
-      const Eigen::Vector3f rgb = w[0] * colours[static_cast<std::size_t>(t[0])] + w[1] * colours[static_cast<std::size_t>(t[1])] +
-                                  w[2] * colours[static_cast<std::size_t>(t[2])];
+      const Eigen::Vector3f rgb = w[0] * mesh.C.row(t[0]).transpose() + w[1] * mesh.C.row(t[1]).transpose() +
+                                  w[2] * mesh.C.row(t[2]).transpose();
       view.colour.at<cv::Vec3f>(y, x) = cv::Vec3f(rgb.x(), rgb.y(), rgb.z());
       view.covered.at<unsigned char>(y, x) = 255;
     }
   return view;
 }
 
-SurfaceView render_mesh(const Camera& camera, const Mesh& mesh) {
-  std::vector<Eigen::Vector3f> positions, colours;
-  for (auto v : mesh.vertices()) {
-    const auto& p = mesh.point(v);
-    const auto& c = mesh.color(v);
-    positions.emplace_back(static_cast<float>(p[0]), static_cast<float>(p[1]), static_cast<float>(p[2]));
-    colours.emplace_back(c[0] / 255.0f, c[1] / 255.0f, c[2] / 255.0f);
-  }
-  std::vector<std::array<int, 3>> triangles;
-  for (auto f : mesh.faces()) {
-    std::array<int, 3> t{};
-    std::size_t k = 0;
-    for (auto v : mesh.fv_range(f)) t[k++] = v.idx();
-    triangles.push_back(t);
-  }
-  return render_surface(camera, positions, colours, triangles);
-}
+SurfaceView render_mesh(const Camera& camera, const Mesh& mesh) { return render_surface(camera, mesh_arrays(mesh)); }
 
 double masked_psnr(const SurfaceView& view, const cv::Mat& photo, const cv::Mat& mask) {
   double sum = 0;

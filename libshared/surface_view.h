@@ -5,16 +5,13 @@
 // see a geometry image through it (its octahedral_triangles), the reconstruction bench and tests gv-mc's
 // coloured meshes.
 //
-//   SurfaceView view = render_surface(camera, positions, colours, triangles);
+//   SurfaceView view = render_surface(camera, mesh);  // mesh: MeshArrays with V, F and C
 //   double dB = masked_psnr(view, photo, mask);    // photo: 8-bit BGR; mask: 8-bit, 255 = compared
 #include "libshared/camera.h"
 #include "libshared/mesh.h"
+#include "libshared/mesh_arrays.h"
 
-#include <Eigen/Core>
 #include <opencv2/core.hpp>
-
-#include <array>
-#include <vector>
 
 namespace gv {
 
@@ -23,13 +20,12 @@ struct SurfaceView {
   cv::Mat covered; // CV_8U, 255 where the surface was drawn
 };
 
-// positions and colours (RGB in [0, 1]) per vertex; triangles name vertices. Triangles with a corner
-// behind the camera are left out (the cameras look at the subject from outside).
-SurfaceView render_surface(const Camera& camera, const std::vector<Eigen::Vector3f>& positions,
-                           const std::vector<Eigen::Vector3f>& colours,
-                           const std::vector<std::array<int, 3>>& triangles);
+// The arrays' V, F and C (RGB in [0, 1] per vertex). Positions are projected at single precision, the
+// precision of the geometry images it draws, so that a mesh and its image are seen alike. Triangles with
+// a corner behind the camera are left out (the cameras look at the subject from outside).
+SurfaceView render_surface(const Camera& camera, const MeshArrays& mesh);
 
-// A mesh with its vertex colours (gv-mc's), the same way.
+// A mesh with its vertex colours (gv-mc's), the same way (through mesh_arrays).
 SurfaceView render_mesh(const Camera& camera, const Mesh& mesh);
 
 // PSNR (dB, peak 1) of the view's colour against `photo` over the pixels where `mask` is set; a masked

@@ -57,8 +57,7 @@ TEST(Colour, LeftOutCameraAgreesWithItsPhotograph) {
   options.size = 129;
   GeometryImage image = remesh(spherical_mesh(truth, "truth", false), options);
   colour_from_cameras(image, cameras, images, left_out);
-  const SurfaceView view = render_surface(cameras[static_cast<std::size_t>(left_out)], image.position, image.colour,
-                                          octahedral_triangles(image.size));
+  const SurfaceView view = render_surface(cameras[static_cast<std::size_t>(left_out)], geometry_image_arrays(image));
   const double psnr = masked_psnr(view, images[static_cast<std::size_t>(left_out)], mask);
   std::cout << "left-out camera PSNR " << psnr << " dB\n";
   EXPECT_GT(psnr, 23.0);

@@ -71,11 +71,11 @@ nlohmann::ordered_json to_json(const OneSided& d) {
 }
 
 // The largest per-vertex distance between two properties of the same vertices, if both meshes have it.
-std::optional<double> property_max(const Mesh& a, const Mesh& b, const char* name) {
-  OpenMesh::VPropHandleT<OpenMesh::Vec3d> pa, pb;
-  if (!a.get_property_handle(pa, name) || !b.get_property_handle(pb, name)) return std::nullopt;
+// The largest per-vertex distance between two meshes' arrays of one attribute (S or M), when both have it.
+std::optional<double> attribute_max(const Eigen::MatrixX3d& a, const Eigen::MatrixX3d& b) {
+  if (a.rows() == 0 || b.rows() == 0) return std::nullopt;
   double max = 0;
-  for (auto v : a.vertices()) max = std::max(max, (a.property(pa, v) - b.property(pb, v)).norm());
+  for (Eigen::Index v = 0; v < a.rows(); ++v) max = std::max(max, Eigen::Vector3d((a.row(v) - b.row(v)).transpose()).norm());
   return max;
 }
 
@@ -135,9 +135,13 @@ DiffResult diff_meshes(const Mesh& a, const Mesh& b, const DiffOptions& given) {
   // Reported, not graded: a vertex that slides along the surface has moved without changing the surface.
   if (same_connectivity) figures["vertex_max"] = vertex_max;
   if (A.V.rows() == B.V.rows()) {
-    for (const char* name : {kSphereProperty, kMaterialProperty}) {
-      if (auto max = property_max(a, b, name)) {
-        figures[std::string(name) + "_max"] = *max;
+    struct Attribute {
+      const char* name;
+      const Eigen::MatrixX3d &a, &b;
+    };
+    for (const Attribute& x : {Attribute{kSphereProperty, A.S, B.S}, Attribute{kMaterialProperty, A.M, B.M}}) {
+      if (auto max = attribute_max(x.a, x.b)) {
+        figures[std::string(x.name) + "_max"] = *max;
         grader.at_most(*max, options.distance);
       }
     }

@@ -2,6 +2,7 @@
 
 #include "formats/mesh.h"
 #include "libshared/error.h"
+#include "libshared/mesh_arrays.h"
 #include "libshared/mirror_sync.h"
 #include "libshared/octahedral.h"
 #include "libshared/octahedral_grid.h"
@@ -21,8 +22,6 @@
 
 namespace gv::remesh {
 namespace {
-
-Eigen::Vector3d vec(const OpenMesh::Vec3d& p) { return {p[0], p[1], p[2]}; }
 
 // Directions of every pixel of the N×N image from the relaxed directions of the M×M grid, linear in the
 // grid triangle (the file's triangulation) that holds the pixel's (u, v): the piecewise-linear map that
@@ -61,29 +60,27 @@ void check_embedding(const SphericalMesh& m, const std::string& path) {
   if (!e.embedding()) throw Error(path, "the \"sphere\" property " + e.problem());
 }
 
-Eigen::Vector3d unit_sphere_direction(const OpenMesh::Vec3d& p, std::size_t v, const std::string& path) {
-  Eigen::Vector3d s = vec(p);
+Eigen::Vector3d unit_sphere_direction(const Eigen::Vector3d& s, std::size_t v, const std::string& path) {
   if (!s.allFinite() || std::abs(s.norm() - 1) > 1e-3)
     throw Error(path, "sphere direction of vertex " + std::to_string(v) + " is not a unit vector");
   return s.normalized();
 }
 
-Eigen::Vector3d unit_normal(const OpenMesh::Vec3d& p) {
-  Eigen::Vector3d n = vec(p);
+Eigen::Vector3d unit_normal(const Eigen::Vector3d& n) {
   return n.allFinite() && n.norm() > 0 ? n.normalized() : Eigen::Vector3d::Zero();
 }
 
 // Every directed edge once and its reverse present: a closed surface, consistently oriented, without
 // edges of three or more faces. With an embedding on the sphere (check_embedding) that is a sphere,
 // which read_mesh would hold too.
-bool closed_and_oriented(std::size_t vertices, const std::vector<std::array<int, 3>>& faces) {
-  std::vector<std::uint32_t> start(vertices + 1, 0), head(3 * faces.size());
-  for (const auto& t : faces)
-    for (int v : t) ++start[static_cast<std::size_t>(v) + 1];
+bool closed_and_oriented(std::size_t vertices, const Eigen::MatrixX3i& F) {
+  std::vector<std::uint32_t> start(vertices + 1, 0), head(3 * static_cast<std::size_t>(F.rows()));
+  for (Eigen::Index f = 0; f < F.rows(); ++f)
+    for (int k = 0; k < 3; ++k) ++start[static_cast<std::size_t>(F(f, k)) + 1];
   for (std::size_t v = 0; v < vertices; ++v) start[v + 1] += start[v];
   std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
-  for (const auto& t : faces)
-    for (int k = 0; k < 3; ++k) head[fill[static_cast<std::size_t>(t[k])]++] = static_cast<std::uint32_t>(t[(k + 1) % 3]);
+  for (Eigen::Index f = 0; f < F.rows(); ++f)
+    for (int k = 0; k < 3; ++k) head[fill[static_cast<std::size_t>(F(f, k))]++] = static_cast<std::uint32_t>(F(f, (k + 1) % 3));
   for (std::size_t v = 0; v < vertices; ++v) {
     std::sort(head.begin() + start[v], head.begin() + start[v + 1]);
     if (std::adjacent_find(head.begin() + start[v], head.begin() + start[v + 1]) != head.begin() + start[v + 1]) return false;
@@ -98,59 +95,42 @@ bool closed_and_oriented(std::size_t vertices, const std::vector<std::array<int,
 
 } // namespace
 
-SphericalMesh spherical_mesh(const Mesh& mesh, const std::string& path, bool colours) {
-  OpenMesh::VPropHandleT<OpenMesh::Vec3d> handle;
-  if (!mesh.get_property_handle(handle, kSphereProperty))
-    throw Error(path, "no \"sphere\" property (make it with gv-sphmap)");
-  OpenMesh::VPropHandleT<OpenMesh::Vec3d> material_handle;
-  mesh.get_property_handle(material_handle, kMaterialProperty);
+SphericalMesh spherical_mesh(const MeshArrays& mesh, const std::string& path) {
+  if (mesh.S.rows() == 0) throw Error(path, "no \"sphere\" property (make it with gv-sphmap)");
   SphericalMesh m;
-  for (auto v : mesh.vertices()) {
-    m.sphere.push_back(unit_sphere_direction(mesh.property(handle, v), static_cast<std::size_t>(v.idx()), path));
-    m.position.push_back(vec(mesh.point(v)));
-    m.normal.push_back(unit_normal(mesh.normal(v)));
-    if (material_handle.is_valid()) m.material.push_back(vec(mesh.property(material_handle, v)));
-    if (colours) {
-      auto c = mesh.color(v);
-      m.colour.emplace_back(c[0] / 255.0f, c[1] / 255.0f, c[2] / 255.0f);
-    }
+  const auto V = static_cast<std::size_t>(mesh.V.rows());
+  m.sphere.resize(V);
+  m.position.resize(V);
+  m.normal.resize(V);
+  for (std::size_t v = 0; v < V; ++v) {
+    const auto i = static_cast<Eigen::Index>(v);
+    m.sphere[v] = unit_sphere_direction(mesh.S.row(i).transpose(), v, path);
+    m.position[v] = mesh.V.row(i).transpose();
+    m.normal[v] = unit_normal(mesh.N.row(i).transpose());
   }
-  for (auto f : mesh.faces()) {
-    std::array<int, 3> t{};
-    int k = 0;
-    for (auto v : mesh.fv_range(f)) t[static_cast<std::size_t>(k++)] = v.idx();
-    m.faces.push_back(t);
-  }
+  for (Eigen::Index v = 0; v < mesh.M.rows(); ++v) m.material.push_back(mesh.M.row(v).transpose());
+  for (Eigen::Index v = 0; v < mesh.C.rows(); ++v) m.colour.push_back(mesh.C.row(v).transpose());
+  m.faces.resize(static_cast<std::size_t>(mesh.F.rows()));
+  for (std::size_t f = 0; f < m.faces.size(); ++f)
+    for (int k = 0; k < 3; ++k) m.faces[f][static_cast<std::size_t>(k)] = mesh.F(static_cast<Eigen::Index>(f), k);
   check_embedding(m, path);
   return m;
 }
 
+SphericalMesh spherical_mesh(const Mesh& mesh, const std::string& path, bool colours) {
+  MeshArrays arrays = mesh_arrays(mesh);
+  if (!colours) arrays.C.resize(0, 3);
+  return spherical_mesh(arrays, path);
+}
+
 SphericalMesh read_spherical_mesh(const std::string& path) {
-  MeshArrays raw = read_raw_mesh(path);
-  std::vector<std::array<int, 3>> faces(static_cast<std::size_t>(raw.F.rows()));
-  for (std::size_t f = 0; f < faces.size(); ++f)
-    for (int k = 0; k < 3; ++k) faces[f][static_cast<std::size_t>(k)] = raw.F(static_cast<Eigen::Index>(f), k);
-  if (raw.S.rows() == 0 || raw.N.rows() == 0 || !closed_and_oriented(static_cast<std::size_t>(raw.V.rows()), faces)) {
+  const MeshArrays raw = read_raw_mesh(path);
+  if (raw.S.rows() == 0 || raw.N.rows() == 0 || !closed_and_oriented(static_cast<std::size_t>(raw.V.rows()), raw.F)) {
     MeshContents contents;
     Mesh mesh = read_mesh(path, &contents);
     return spherical_mesh(mesh, path, contents.colours);
   }
-  SphericalMesh m;
-  const std::size_t V = static_cast<std::size_t>(raw.V.rows());
-  m.sphere.resize(V);
-  m.position.resize(V);
-  m.normal.resize(V);
-  auto row = [](const Eigen::MatrixX3d& X, std::size_t v) { return OpenMesh::Vec3d(X(static_cast<Eigen::Index>(v), 0), X(static_cast<Eigen::Index>(v), 1), X(static_cast<Eigen::Index>(v), 2)); };
-  for (std::size_t v = 0; v < V; ++v) {
-    m.sphere[v] = unit_sphere_direction(row(raw.S, v), v, path);
-    m.position[v] = vec(row(raw.V, v));
-    m.normal[v] = unit_normal(row(raw.N, v));
-  }
-  for (std::size_t v = 0; v < static_cast<std::size_t>(raw.M.rows()); ++v) m.material.push_back(vec(row(raw.M, v)));
-  for (Eigen::Index v = 0; v < raw.C.rows(); ++v) m.colour.push_back(raw.C.row(v).transpose());
-  m.faces = std::move(faces);
-  check_embedding(m, path);
-  return m;
+  return spherical_mesh(raw, path);
 }
 
 bool valid_size(int N) {

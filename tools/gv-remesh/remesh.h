@@ -4,6 +4,7 @@
 // geometry image (libshared/octahedral.h).
 #include "formats/geometry_image.h"
 #include "libshared/mesh.h"
+#include "libshared/mesh_arrays.h"
 #include "libshared/sphere_locator.h"
 #include "tools/gv-remesh/fit.h"
 
@@ -15,17 +16,22 @@
 
 namespace gv::remesh {
 
-// The mesh as arrays: #V positions, unit sphere directions and unit normals, #V colours or none, #V
-// material coordinates (gv-synth's truth) or none, #F triangles.
+// The mesh as the sphere algorithms take it (SphereLocator, sphere_embedding, Eq. 1's density: lists of
+// directions and triangles, as for the octahedral grids they also index), made from the arrays
+// (libshared/mesh_arrays.h) once they are checked: #V positions, unit sphere directions and unit normals,
+// #V colours or none, #V material coordinates (gv-synth's truth) or none, #F triangles.
 struct SphericalMesh {
   std::vector<Eigen::Vector3d> position, sphere, normal, material;
   std::vector<Eigen::Vector3f> colour;
   std::vector<std::array<int, 3>> faces;
 };
 
-// The arrays of a mesh read from `path`; throws gv::Error(path, reason) when it has no "sphere" property,
-// or when that property is not an embedding of the sphere (a non-unit direction, a folded triangle, a
-// total spherical area other than 4π).
+// The spherical mesh of arrays read from `path` (S required; C and M taken when they have rows); throws
+// gv::Error(path, reason) when there is no S (no "sphere" property), or when S is not an embedding of
+// the sphere (a non-unit direction, a folded triangle, a total spherical area other than 4π).
+SphericalMesh spherical_mesh(const MeshArrays& mesh, const std::string& path);
+
+// The same from a Mesh (through mesh_arrays), its colours only when `colours`.
 SphericalMesh spherical_mesh(const Mesh& mesh, const std::string& path, bool colours);
 
 // The same arrays straight from a mesh file, colours when it has them. A closed, consistently oriented

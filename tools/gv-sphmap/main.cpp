@@ -2,6 +2,7 @@
 #include "formats/mesh.h"
 #include "libshared/cli.h"
 #include "libshared/error.h"
+#include "libshared/mesh_arrays.h"
 #include "libshared/mesh_topology.h"
 #include "libshared/stats.h"
 #include "tools/gv-sphmap/map_quality.h"
@@ -60,10 +61,10 @@ int run(const Options& o) {
     gv::write_mesh(mesh, o.output, contents.colours);
     return 0;
   }
-  OpenMesh::VPropHandleT<OpenMesh::Vec3d> handle;
-  if (!mesh.get_property_handle(handle, gv::kSphereProperty)) mesh.add_property(handle, gv::kSphereProperty);
-  for (auto v : mesh.vertices()) mesh.property(handle, v) = sphere[v.idx()];
-  gv::write_mesh(mesh, o.output, contents.colours);
+  gv::MeshArrays arrays = gv::mesh_arrays(mesh);
+  arrays.S.resize(arrays.V.rows(), 3);
+  for (Eigen::Index v = 0; v < arrays.S.rows(); ++v) arrays.S.row(v) << sphere[v][0], sphere[v][1], sphere[v][2];
+  gv::write_mesh(arrays, o.output, contents.colours);
   return 0;
 }
 
