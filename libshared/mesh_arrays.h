@@ -8,7 +8,8 @@
 //   S  #V×3 the "sphere" property: the spherical embedding, a unit vector per vertex (gv-sphmap's)
 //   M  #V×3 the "material" property: where the point sits on gv-synth's actor in its rest pose
 // An attribute the mesh lacks has no rows. mesh_arrays and mesh_from_arrays are the one conversion to and
-// from the OpenMesh Mesh (libshared/mesh.h), and the one place that knows its named properties.
+// from the OpenMesh Mesh (libshared/mesh.h), its named properties ("sphere", "material") included, so that
+// code that takes arrays never looks a property up by name.
 //
 //   MeshArrays a = mesh_arrays(mesh);        // deleted elements left out, the rest renumbered
 //   Mesh back = mesh_from_arrays(a);         // the same mesh, N recomputed when a.N is empty
