@@ -57,8 +57,7 @@ TEST(Colour, LeftOutCameraAgreesWithItsPhotograph) {
   options.size = 129;
   GeometryImage image = remesh(spherical_mesh(truth, "truth", false), options);
   colour_from_cameras(image, cameras, images, left_out);
-  const SurfaceView view = render_surface(cameras[static_cast<std::size_t>(left_out)], image.position, image.colour,
-                                          octahedral_triangles(image.size));
+  const SurfaceView view = render_surface(cameras[static_cast<std::size_t>(left_out)], geometry_image_arrays(image));
   const double psnr = masked_psnr(view, images[static_cast<std::size_t>(left_out)], mask);
   std::cout << "left-out camera PSNR " << psnr << " dB\n";
   EXPECT_GT(psnr, 23.0);
@@ -103,7 +102,7 @@ TEST(Material, CarriedAndTakenFromTruth) {
 
   const fs::path truth = fs::temp_directory_path() / ("gv-remesh-material-" + std::to_string(getpid()) + ".ply");
   write_mesh(frame, truth.string());
-  const RawMesh raw = read_raw_mesh(truth.string());
+  const MeshArrays raw = read_raw_mesh(truth.string());
   fs::remove(truth);
   GeometryImage taken = image;
   const std::vector<std::size_t> phantoms = {32 * 65 + 32, 20 * 65 + 40, 40 * 65 + 12};
