@@ -38,17 +38,23 @@ void remove_stale_temporaries(const std::filesystem::path& dir, const std::strin
   }
 }
 
+// The temporary beside `path` for one writer, ".STEM.tmp-HOST-PID-N" + suffix, once `path`'s folder is
+// known to exist and the stale temporaries of killed writers are gone.
+std::filesystem::path temporary_beside(const std::filesystem::path& path, const std::string& stem, const std::string& suffix) {
+  const auto dir = path.parent_path();
+  if (!dir.empty() && !std::filesystem::is_directory(dir))
+    throw Error(path.string(), "folder " + dir.string() + " does not exist");
+  const std::string prefix = "." + stem + ".tmp-";
+  remove_stale_temporaries(dir, prefix, suffix);
+  return dir / (prefix + writer_id() + suffix);
+}
+
 } // namespace
 
 AtomicOutput::AtomicOutput(std::filesystem::path path) : path_(std::move(path)) {
   if (path_.empty()) throw Error("", "empty output path");
-  auto dir = path_.parent_path();
-  if (!dir.empty() && !std::filesystem::is_directory(dir))
-    throw Error(path_.string(), "folder " + dir.string() + " does not exist");
+  temp_ = temporary_beside(path_, path_.stem().string(), path_.extension().string());
   if (std::filesystem::is_directory(path_)) throw Error(path_.string(), "is a folder");
-  const std::string prefix = "." + path_.stem().string() + ".tmp-", suffix = path_.extension().string();
-  remove_stale_temporaries(dir, prefix, suffix);
-  temp_ = dir / (prefix + writer_id() + suffix);
 }
 
 AtomicOutput::~AtomicOutput() {
@@ -68,15 +74,10 @@ void AtomicOutput::commit() {
 
 AtomicFolder::AtomicFolder(std::filesystem::path path) : path_(std::move(path)) {
   if (path_.empty() || path_.filename().empty()) throw Error(path_.string(), "not a folder name");
-  auto dir = path_.parent_path();
-  if (!dir.empty() && !std::filesystem::is_directory(dir))
-    throw Error(path_.string(), "folder " + dir.string() + " does not exist");
+  temp_ = temporary_beside(path_, path_.filename().string(), "");
   std::error_code ec;
   if (std::filesystem::exists(path_, ec) && !std::filesystem::is_directory(path_, ec))
     throw Error(path_.string(), "is a file, not a folder");
-  const std::string prefix = "." + path_.filename().string() + ".tmp-";
-  remove_stale_temporaries(dir, prefix, "");
-  temp_ = dir / (prefix + writer_id());
   if (!std::filesystem::create_directory(temp_, ec)) throw Error(path_.string(), "cannot create: " + ec.message());
 }
 
@@ -89,8 +90,7 @@ AtomicFolder::~AtomicFolder() {
 
 void AtomicFolder::commit() {
   std::error_code ec;
-  const auto dir = path_.parent_path();
-  const auto old = dir / ("." + path_.filename().string() + ".tmp-" + writer_id());
+  const auto old = path_.parent_path() / ("." + path_.filename().string() + ".tmp-" + writer_id());
   if (std::filesystem::exists(path_, ec)) {
     std::filesystem::rename(path_, old, ec);
     if (ec) throw Error(path_.string(), "cannot replace: " + ec.message());
