@@ -74,10 +74,7 @@ Lap lap(const Clip& c, long k) {
 
 // Frames first..last of a video, each in its root's frame.
 Clip load(const std::string& path, const MotionClip& entry, int first, int last, const FloorFrame& floor) {
-  GeometryVideoReader reader(path);
-  if (reader.header().frames != entry.frames)
-    throw Error(path, std::to_string(reader.header().frames) + " frames, but the graph gives " + entry.name + " " +
-                          std::to_string(entry.frames));
+  GeometryVideoReader reader(path); // blend_graph has checked its length against the graph
   Clip c;
   c.path = path;
   c.first = first;

@@ -24,15 +24,15 @@ using Surface = Eigen::MatrixX3d;
 
 // A clip's frames in the floor frame, and its roots there.
 struct Frames {
+  int size = 0; // N of the geometry images
   std::vector<Surface> surface;
-  const MotionClip* clip = nullptr;
   std::vector<RootPose> root;
 };
 
 Frames read_frames(const std::string& path, const MotionClip& c, const FloorFrame& floor) {
   Frames out;
-  out.clip = &c;
   GeometryVideoReader reader(path);
+  out.size = reader.header().size;
   GeometryImage image;
   while (reader.read(image)) {
     Surface S(static_cast<Eigen::Index>(image.position.size()), 3);
@@ -96,8 +96,7 @@ std::vector<Crossing> measure_seams(const std::string& graph_path, const std::st
     for (const auto* list : {&g.clips, &g.transitions})
       for (const MotionClip& c : *list) {
         const std::string path = (base / c.video).lexically_normal().string();
-        into.emplace(c.name, read_frames(path, c, floor));
-        N = read_geometry_video_header(path).size;
+        N = into.emplace(c.name, read_frames(path, c, floor)).first->second.size;
       }
     return N;
   };
