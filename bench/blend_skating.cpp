@@ -2,8 +2,8 @@
 // crossing (a cycle's end back to its start, a clip left for a transition, a transition's end into the
 // clip it enters), the frames played through it, placed as the player places them (4 frames before, the
 // transition, 4 after; 4 either side of a loop), and per foot each stance among them (the frames whose
-// heel is within 1 cm, for 1.75 m of height, of the lowest that foot gets in its clip: gv-graph's contact
-// rule):
+// heel is within gv-graph's contact height, 1 cm for 1.75 m of height, of the lowest that foot gets in
+// its clip):
 // how far the heel's ground point slides from where it landed. One row per crossing: the worst stance.
 #include "formats/motion_graph.h"
 #include "formats/rig.h"
@@ -42,7 +42,7 @@ double worst_skate(const std::vector<Played>& played) {
     Eigen::Vector2d landed;
     for (const Played& p : played) {
       const auto f = static_cast<std::size_t>(p.frame);
-      const bool down = p.clip->tracks[side].lowest[f] <= p.clip->floor[side] + 0.01 / 1.75 * p.clip->height;
+      const bool down = p.clip->tracks[side].lowest[f] <= p.clip->floor[side] + graph::kContact * p.clip->height;
       const Eigen::Vector3d g(p.clip->tracks[side].ground[f].x(), p.clip->tracks[side].ground[f].y(), 0);
       const Eigen::Vector2d at = (p.placement * g).head<2>();
       if (down && !in_stance) landed = at;

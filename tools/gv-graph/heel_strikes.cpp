@@ -11,9 +11,6 @@ namespace {
 constexpr double kFootRegion = 0.12;
 // A foot's height and its heel's length, per metre of standing height.
 constexpr double kFootHeight = 0.08 / 1.75, kHeelLength = 0.05 / 1.75;
-// How far above its floor a foot still stands on it, per metre of standing height (1 cm for 1.75 m:
-// the sole's sampling and the floor's shadow in a reconstruction are finer than that).
-constexpr double kContact = 0.01 / 1.75;
 
 } // namespace
 

@@ -12,6 +12,11 @@
 
 namespace gv::graph {
 
+// How far above its floor (the lowest it gets in the clip) a foot still stands on it, per metre of
+// standing height (1 cm for 1.75 m: the sole's sampling and the floor's shadow in a reconstruction are
+// finer than that).
+inline constexpr double kContact = 0.01 / 1.75;
+
 struct FootTrack {
   std::vector<double> lowest;          // per frame, height of the foot's lowest point (∞: no foot seen)
   std::vector<Eigen::Vector2d> ground; // per frame, where its lowest points are on the floor
