@@ -3,12 +3,21 @@
 #include "libshared/context.h"
 
 #include <cstdio>
+#include <cstdlib>
+#include <string_view>
 #include <unistd.h>
 
 namespace gv {
 
+namespace {
+bool progress_wanted() {
+  const char* setting = std::getenv("GV_PROGRESS");
+  return ::isatty(2) && !context().quiet && !(setting && std::string_view(setting) == "0");
+}
+} // namespace
+
 Progress::Progress(std::string what, std::size_t total)
-    : what_(std::move(what)), total_(total), enabled_(::isatty(2) && !context().quiet && total > 0) {}
+    : what_(std::move(what)), total_(total), enabled_(total > 0 && progress_wanted()) {}
 
 Progress::~Progress() {
   if (enabled_ && shown_percent_ >= 0) std::fprintf(stderr, "\r\033[K");

@@ -1,6 +1,7 @@
 #pragma once
-// "gv-x: WHAT 37/120" on stderr, rewritten in place, only when stderr is a terminal and not -q:
-// silence in a pipe or a Makefile. step() may be called from worker threads.
+// "gv-x: WHAT 37/120" on stderr, rewritten in place, only when stderr is a terminal, not -q and
+// GV_PROGRESS is not 0: silence in a pipe, and in a Makefile that shows a progress line of its own
+// (scripts/character.mk sets GV_PROGRESS=0). step() may be called from worker threads.
 #include <atomic>
 #include <cstddef>
 #include <string>

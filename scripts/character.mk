@@ -18,6 +18,10 @@
 # runs frames in parallel, and every intermediate stays for inspection. `make -k` builds every frame it
 # can when some fail; the motion of a failed frame gets no video.
 #
+# On a terminal, make shows one progress line (scripts/progress: each stage's files done of the total, the
+# time, an estimate of what is left) instead of the commands; in a pipe or a log, the commands. GV_PROGRESS=0
+# turns the line off. The tools show no progress of their own under make (several run at once).
+#
 # Knobs: THREADS (each tool's own threads, default 1 since make -j runs the frames in parallel),
 # KEY_FLAGS, HULL_FLAGS, PHOTOHULL_FLAGS, MC_FLAGS, SPHMAP_FLAGS, REMESH_FLAGS, VIDEO_FLAGS, GRAPH_FLAGS,
 # BLEND_FLAGS (BLEND_THREADS: gv-blend's threads, default 0 = every core, as it runs alone at the end).
@@ -57,6 +61,19 @@ $(foreach t,$(KEY) $(HULL) $(MC) $(SPHMAP) $(REMESH) $(VIDEO) $(GRAPH) $(BLEND),
 # gv-mc colours its mesh from the cameras once it has --capture; the geometry image is coloured either way.
 MC_COLOUR := $(if $(shell $(MC) --help 2> /dev/null | grep -e --capture),--capture $(CAPTURE))
 RIG := $(CAPTURE)/cameras.yaml
+
+# On a terminal, the build runs in a sub-make under scripts/progress, which draws the line; that sub-make
+# (GV_PROGRESS=0, also the tools' own progress off), a pipe and make's dry and question runs build as usual.
+GV_PROGRESS ?= 1
+export GV_PROGRESS
+PROGRESS := $(dir $(lastword $(MAKEFILE_LIST)))progress
+run_flags := $(filter-out -%,$(firstword $(MAKEFLAGS)))
+ifeq ($(GV_PROGRESS)$(findstring n,$(run_flags))$(findstring q,$(run_flags))$(shell [ -t 2 ] && echo terminal),1terminal)
+$(or $(MAKECMDGOALS),all) &:
+	+@$(PROGRESS) --run CAPTURE=$(CAPTURE) OUT=$(OUT) BIN=$(BIN) \
+	  $(if $(filter command line,$(origin MOTIONS)),MOTIONS='$(MOTIONS)') $(MAKECMDGOALS)
+.PHONY: $(or $(MAKECMDGOALS),all)
+else
 
 # A motion is a folder of camera folders; truth/ is gv-synth's ground truth, mask/ is gv-key's.
 MOTIONS ?= $(filter-out truth,$(foreach f,$(patsubst $(CAPTURE)/%,%,$(wildcard $(CAPTURE)/*/*/0000.png)),$(firstword $(subst /, ,$(f)))))
@@ -131,3 +148,5 @@ $(OUT)/clips.json: $(videos) $(RIG) $(GRAPH)
 
 $(OUT)/graph.json: $(OUT)/clips.json $(RIG) $(BLEND)
 	$(BLEND) $(BLEND_FLAGS) --threads $(BLEND_THREADS) $< --rig $(RIG) -o $@
+
+endif # the build itself

@@ -4,6 +4,7 @@
 #   tests/gv-NAME/CASE/                golden cases of tools/gv-NAME (cmd, ref/), registered by gv_add_tool
 #   tests/testgen/                     gv-testgen, which makes the golden cases' inputs, a file per kind
 #   tests/character/, reconstruction/  across stages, on synthetic and real captures
+#   tests/cluster/                     the character built on a one-node Slurm cluster
 #   tests/golden/                      the golden runner and its tolerances
 # Benchmark programs live in bench/, run by scripts/bench*.
 add_subdirectory(testgen)
