@@ -6,12 +6,13 @@
 #include "tests/scratch_dir.h"
 #include "tools/gv-play/renderer.h"
 #include "tools/gv-play/view.h"
+#include "tools/gv-play/window.h"
 
 #include "formats/geometry_video.h"
+#include "libshared/error.h"
 #include "libshared/octahedral.h"
 
 #include <epoxy/gl.h>
-#include <GLFW/glfw3.h>
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -168,24 +169,11 @@ TEST(LevelIndices, HoldTheOctahedralTrianglesInACacheFriendlyOrder) {
 
 int main(int argc, char** argv) {
   testing::InitGoogleTest(&argc, argv);
-  if (!glfwInit()) {
-    std::puts("skipped: no display for OpenGL");
+  try {
+    gv::Window window(64, 64, "test", false, false); // gv-play's own window and context
+    return RUN_ALL_TESTS();
+  } catch (const gv::Error& e) {
+    std::printf("skipped: %s\n", e.what());
     return 77;
   }
-  glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
-  glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
-  glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
-  glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GLFW_TRUE);
-  glfwWindowHint(GLFW_VISIBLE, GLFW_FALSE);
-  GLFWwindow* window = glfwCreateWindow(64, 64, "test", nullptr, nullptr);
-  if (!window) {
-    std::puts("skipped: no OpenGL 3.3 core context");
-    glfwTerminate();
-    return 77;
-  }
-  glfwMakeContextCurrent(window);
-  int status = RUN_ALL_TESTS();
-  glfwDestroyWindow(window);
-  glfwTerminate();
-  return status;
 }

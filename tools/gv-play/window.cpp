@@ -4,6 +4,9 @@
 
 #include <epoxy/gl.h>
 #include <GLFW/glfw3.h>
+#if defined(__SANITIZE_ADDRESS__)
+#include <sanitizer/lsan_interface.h>
+#endif
 
 #include <algorithm>
 #include <cmath>
@@ -108,6 +111,13 @@ Window::Window(int width, int height, const std::string& title, bool visible, bo
 
 Window::~Window() {
   glfwDestroyWindow(handle_);
+#if defined(__SANITIZE_ADDRESS__)
+  // glfwTerminate closes the display, and Mesa unloads its driver, whose static data held the only
+  // pointers to some of its own allocations: LeakSanitizer's check at exit would take those for leaks
+  // and could not even name the library. Checking here, with the driver still loaded, finds every leak
+  // of ours and none of those (the check runs once; the one at exit is then skipped).
+  __lsan_do_leak_check();
+#endif
   glfwTerminate();
 }
 
