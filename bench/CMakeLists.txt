@@ -30,3 +30,7 @@ target_link_libraries(blend_seams PRIVATE gv_blend)
 add_executable(blend_skating blend_skating.cpp)
 target_compile_options(blend_skating PRIVATE ${GV_WARNINGS})
 target_link_libraries(blend_skating PRIVATE gv_graph gv_root_placement)
+# gv-key's masks against gv-synth's true ones (scripts/bench-reconstruction's key part).
+add_executable(key_bench key_bench.cpp)
+target_compile_options(key_bench PRIVATE ${GV_WARNINGS})
+target_link_libraries(key_bench PRIVATE gv_format_png)

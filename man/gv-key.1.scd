@@ -22,7 +22,10 @@ bright pixels (mean and covariance, outliers such as LED points trimmed) must be
 good share of the border is dark (a dark wall, as in the Tsinghua dome) dark pixels count as backdrop
 too. A pixel is backdrop when its chromaticity is close to the screen's and its brightness is at least
 *--shadow* times the screen's, so shadows on the floor stay backdrop. Then an opening removes specks, a
-closing fills cracks, the largest connected component is the person and small holes are filled.
+closing fills cracks, the largest connected component is the person and small holes are filled, except
+a hole that shows the screen itself (most of its pixels of the screen's chroma and brightness): that is a
+narrow gap between the legs or between an arm and the body, and a gap filled here is volume no camera can
+carve away.
 
 That key then seeds GrabCut (Rother, Kolmogorov and Blake) as a trimap: the keyed person deeper than
 *--core* pixels is sure person, what lies beyond a band of *--band* times the person's height is sure
@@ -41,8 +44,10 @@ colour model explains it better than the backdrop's by at least *--support* nats
 of the two models' densities; the default 0.5 asks for a ratio of about 1.6). Dark hair passes; wall
 that the smoothness pulled in does not.
 
-Last, along the outline each pixel's coverage is estimated from the nearby person and backdrop colours:
-a pixel is person when at least half of it is. *--grow* dilates the result, for reference silhouettes
+Last, along the outline each pixel's coverage is estimated from the colours of the nearest sure person
+and sure backdrop (a 5×5 window, one pixel in from the key's edge on either side, so that colours from
+across a narrow gap or from the next stripe of a shirt stay out): a pixel is person when at least half of
+it is. *--grow* dilates the result, for reference silhouettes
 that are drawn a little outside the person's edge.
 
 An image whose border is not a backdrop at all is refused with a message that says what colour the
@@ -82,7 +87,8 @@ border is, rather than written as an empty or full mask.
 	Radii of the morphological opening and closing (defaults 1 and 0: a closing would also fill the gaps under the arms).
 
 *--holes* _FRACTION_
-	Holes in the person smaller than this fraction of the image are filled (default 0.002).
+	Holes in the person smaller than this fraction of the image are filled (default 0.002), unless they
+	show the screen.
 
 *--grabcut* _ROUNDS_
 	GrabCut rounds in the band around the keyed person; 0 keeps the key as it is (default 4). With a

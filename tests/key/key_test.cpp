@@ -1,6 +1,6 @@
 // gv-key's accuracy, measured: mean IoU against the true masks of a 10-camera synthetic capture and
 // against the silhouettes shipped with the Tsinghua dome set. The figures are printed; the floors sit
-// just under what gv-key reaches (synthetic 0.992; Tsinghua 0.949 with the defaults and 0.956 with
+// just under what gv-key reaches (synthetic 0.997; Tsinghua 0.957 with the defaults and 0.961 with
 // --grow 1, since those silhouettes are drawn about a pixel outside the person's edge).
 #include "libshared/error.h"
 #include "tools/gv-key/key.h"
@@ -47,7 +47,40 @@ TEST(Key, SyntheticCaptureIoU) {
   }
   std::printf("gv-key mean IoU on a 10-camera 720x576 synthetic capture (walk, frame 11): %.4f (worst %.4f)\n",
               sum / n, worst);
-  EXPECT_GE(sum / n, 0.99);
+  EXPECT_GE(sum / n, 0.995);
+}
+
+// The narrow gaps of backdrop between the legs and between an arm and the body stay open: a gap the key
+// fills is a phantom no camera can carve. Small views (360×288: a person ~120 pixels tall, gaps a pixel or
+// two wide) with the renderer's antialiasing, and 720×576 without it, walk frames 0 and 1: every view's
+// IoU against the true mask (was 0.977, worst 0.928, and 0.987, worst 0.968, before gaps that show the
+// screen were kept open and the outline took its colours from nearer).
+TEST(Key, NarrowGapsStayOpen) {
+  using namespace gv::synth;
+  struct Case { int width, height, supersampling; unsigned seed; };
+  for (Case k : {Case{360, 288, 3, 3}, Case{720, 576, 1, 5}}) {
+    Actor actor = make_actor(k.seed);
+    gv::Rig rig = studio_rig(10, k.width, k.height);
+    Motion m = make_motion(actor, "walk", k.seed, 2);
+    double sum = 0, worst = 1;
+    int n = 0;
+    for (std::size_t c = 0; c < rig.cameras.size(); ++c) {
+      Backdrop backdrop = make_backdrop(rig.cameras[c]);
+      for (std::size_t f = 0; f < m.poses.size(); ++f) {
+        gv::Mesh posed = pose_mesh(actor, m.poses[f]);
+        View v = render_view(rig.cameras[c], backdrop, actor, posed, {}, 11 * c + f,
+                             k.supersampling);
+        double x = iou(gv::key::key(v.image, {}), v.mask);
+        sum += x;
+        worst = std::min(worst, x);
+        ++n;
+      }
+    }
+    std::printf("%dx%d, supersampling %d: mean IoU %.4f, worst view %.4f\n", k.width, k.height, k.supersampling,
+                sum / n, worst);
+    EXPECT_GE(sum / n, 0.99) << k.width << "x" << k.height;
+    EXPECT_GE(worst, 0.97) << k.width << "x" << k.height;
+  }
 }
 
 TEST(Key, TsinghuaDomeIoU) {
@@ -71,8 +104,8 @@ TEST(Key, TsinghuaDomeIoU) {
   }
   std::printf("gv-key mean IoU on tsinghua_dome_wd2 (20 views): %.4f (worst %.4f); with --grow 1: %.4f\n", sum / n,
               worst, sum_grown / n);
-  EXPECT_GE(sum / n, 0.945);
-  EXPECT_GE(sum_grown / n, 0.953);
+  EXPECT_GE(sum / n, 0.955);
+  EXPECT_GE(sum_grown / n, 0.958);
 }
 
 // In views 3 and 4 of the Tsinghua set an arm encloses a patch of dark wall that GrabCut's smoothness
