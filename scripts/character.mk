@@ -9,6 +9,7 @@
 #   OUT/M/F.ply                     gv-mc         the mesh (coloured from the cameras when gv-mc can)
 #   OUT/M/F.sphere.ply              gv-sphmap     the mesh with its spherical embedding
 #   OUT/M/F.exr                     gv-remesh     the geometry image, coloured from the cameras
+# (a motion of masks alone, silhouettes without images, skips the key, the photo hull and the colour)
 # and per motion OUT/M.avi (gv-video encode), the motion's geometry video; `make graph` joins the videos into
 # OUT/clips.json (gv-graph: cycles, heel strikes, root motion and transitions found in the videos alone;
 # ONE_SHOT names the one-shot moves, the kick by default) and blends it into OUT/graph.json, whose videos are
@@ -75,27 +76,31 @@ $(or $(MAKECMDGOALS),all) &:
 .PHONY: $(or $(MAKECMDGOALS),all)
 else
 
-# A motion is a folder of camera folders; truth/ is gv-synth's ground truth, mask/ is gv-key's.
-MOTIONS ?= $(filter-out truth,$(foreach f,$(patsubst $(CAPTURE)/%,%,$(wildcard $(CAPTURE)/*/*/0000.png)),$(firstword $(subst /, ,$(f)))))
+# A motion is a folder of camera folders; truth/ is gv-synth's ground truth, mask/ is gv-key's. A motion
+# of masks alone (mask/<camera>/, silhouettes such as the MIT set's) has no key, no photo hull and no
+# colour: those need the cameras' images.
+MOTIONS ?= $(filter-out truth,$(foreach f,$(patsubst $(CAPTURE)/%,%,$(wildcard $(CAPTURE)/*/*/0000.png $(CAPTURE)/*/mask/*/0000.png)),$(firstword $(subst /, ,$(f)))))
 override MOTIONS := $(sort $(MOTIONS))
 cameras = $(filter-out mask,$(notdir $(patsubst %/,%,$(wildcard $(CAPTURE)/$(1)/*/))))
-frames = $(basename $(notdir $(wildcard $(CAPTURE)/$(1)/$(firstword $(call cameras,$(1)))/*.png)))
-$(foreach m,$(MOTIONS),$(if $(call frames,$(m)),,$(error character.mk: $(CAPTURE)/$(m): no camera images)))
+mask_cameras = $(or $(call cameras,$(1)),$(notdir $(patsubst %/,%,$(wildcard $(CAPTURE)/$(1)/mask/*/))))
+frames = $(basename $(notdir $(wildcard $(CAPTURE)/$(1)/$(if $(call cameras,$(1)),,mask/)$(firstword $(call mask_cameras,$(1)))/*.png)))
+$(foreach m,$(MOTIONS),$(if $(call frames,$(m)),,$(error character.mk: $(CAPTURE)/$(m): no camera images and no masks)))
 
 # The stem of every per-frame target is M/F; $(call masks,M/F) and $(call images,M/F) are its files.
 motion_of = $(patsubst %/,%,$(dir $(1)))
 frame_of = $(notdir $(1))
-masks = $(foreach c,$(call cameras,$(call motion_of,$(1))),$(CAPTURE)/$(call motion_of,$(1))/mask/$(c)/$(call frame_of,$(1)).png)
+masks = $(foreach c,$(call mask_cameras,$(call motion_of,$(1))),$(CAPTURE)/$(call motion_of,$(1))/mask/$(c)/$(call frame_of,$(1)).png)
 images = $(foreach c,$(call cameras,$(call motion_of,$(1))),$(CAPTURE)/$(call motion_of,$(1))/$(c)/$(call frame_of,$(1)).png)
 # The frame number the tools take: its name without the leading zeros that would read as octal.
 strip_zeros = $(if $(and $(filter 0%,$(1)),$(filter-out 0,$(1))),$(call strip_zeros,$(patsubst 0%,%,$(1))),$(1))
 number = $(call strip_zeros,$(call frame_of,$(1)))
-# Which volume gv-mc meshes: the photo hull when there is gv-photohull, else the visual hull.
-volume = $(OUT)/$(1).$(if $(PHOTOHULL),photo,hull).vdb
+# Which volume gv-mc meshes: the photo hull when there is gv-photohull and images, else the visual hull.
+photo_of = $(and $(PHOTOHULL),$(call cameras,$(call motion_of,$(1))))
+volume = $(OUT)/$(1).$(if $(call photo_of,$(1)),photo,hull).vdb
 
 stems := $(foreach m,$(MOTIONS),$(addprefix $(m)/,$(call frames,$(m))))
 hulls := $(stems:%=$(OUT)/%.hull.vdb)
-photos := $(if $(PHOTOHULL),$(stems:%=$(OUT)/%.photo.vdb))
+photos := $(foreach s,$(stems),$(if $(call photo_of,$(s)),$(OUT)/$(s).photo.vdb))
 meshes := $(stems:%=$(OUT)/%.ply)
 spheres := $(stems:%=$(OUT)/%.sphere.ply)
 images_out := $(stems:%=$(OUT)/%.exr)
@@ -120,7 +125,7 @@ define key_rule
 $(call masks,$(1)) &: $(call images,$(1)) $(RIG) $(KEY)
 	$(KEY) $(KEY_FLAGS) --threads $(THREADS) $(CAPTURE) --motion $(call motion_of,$(1)) --frame $(call number,$(1))
 endef
-$(foreach s,$(stems),$(eval $(call key_rule,$(s))))
+$(foreach s,$(stems),$(if $(call images,$(s)),$(eval $(call key_rule,$(s)))))
 
 $(OUT)/%.hull.vdb: $$(call masks,$$*) $(RIG) $(HULL)
 	@mkdir -p $(@D)
@@ -130,7 +135,7 @@ $(OUT)/%.photo.vdb: $(OUT)/%.hull.vdb $$(call images,$$*) $$(call masks,$$*) $(R
 	$(PHOTOHULL) $(PHOTOHULL_FLAGS) --threads $(THREADS) $(CAPTURE) $< --motion $(call motion_of,$*) --frame $(call number,$*) -o $@
 
 $(OUT)/%.ply: $$(call volume,$$*) $(if $(MC_COLOUR),$$(call images,$$*) $(RIG)) $(MC)
-	$(MC) $(MC_FLAGS) --threads $(THREADS) $< -o $@ $(if $(MC_COLOUR),$(MC_COLOUR) --motion $(call motion_of,$*) --frame $(call number,$*))
+	$(MC) $(MC_FLAGS) --threads $(THREADS) $< -o $@ $(if $(and $(MC_COLOUR),$(call images,$*)),$(MC_COLOUR) --motion $(call motion_of,$*) --frame $(call number,$*))
 
 # gv-sphmap refuses a mesh that is not closed genus 0; the line after its own names the frame.
 $(OUT)/%.sphere.ply: $(OUT)/%.ply $(SPHMAP)
@@ -138,7 +143,7 @@ $(OUT)/%.sphere.ply: $(OUT)/%.ply $(SPHMAP)
 	  { echo "character.mk: $(call motion_of,$*) frame $(call frame_of,$*): no spherical map of $< (gv-sphmap's reason above); its geometry image and $(OUT)/$(call motion_of,$*).avi are not made" >&2; exit 1; }
 
 $(OUT)/%.exr: $(OUT)/%.sphere.ply $$(call images,$$*) $(RIG) $(REMESH)
-	$(REMESH) $(REMESH_FLAGS) --threads $(THREADS) $< -o $@ --capture $(CAPTURE) --motion $(call motion_of,$*) --frame $(call number,$*)
+	$(REMESH) $(REMESH_FLAGS) --threads $(THREADS) $< -o $@ $(if $(call images,$*),--capture $(CAPTURE) --motion $(call motion_of,$*) --frame $(call number,$*))
 
 $(OUT)/%.avi: $$(addsuffix .exr,$$(addprefix $(OUT)/$$*/,$$(call frames,$$*))) $(VIDEO)
 	$(VIDEO) encode $(VIDEO_FLAGS) --threads $(THREADS) $(filter %.exr,$^) -o $@
