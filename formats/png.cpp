@@ -124,8 +124,14 @@ struct File {
   }
 };
 
-// Encodes into an open file; the rows are gathered before the setjmp, so that a longjmp skips no destructor.
-bool encode(std::FILE* out, const cv::Mat& image, std::vector<png_bytep>& rows) {
+void append(png_structp png, png_bytep data, png_size_t length) {
+  auto* memory = static_cast<std::vector<unsigned char>*>(png_get_io_ptr(png));
+  memory->insert(memory->end(), data, data + length);
+}
+
+// Encodes into an open file, or into `memory` when `out` is null; the rows are gathered before the
+// setjmp, so that a longjmp skips no destructor.
+bool encode(std::FILE* out, std::vector<unsigned char>* memory, const cv::Mat& image, std::vector<png_bytep>& rows) {
   png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, fail, quiet);
   if (!png) return false;
   png_infop info = png_create_info_struct(png);
@@ -137,7 +143,11 @@ bool encode(std::FILE* out, const cv::Mat& image, std::vector<png_bytep>& rows) 
     png_destroy_write_struct(&png, &info);
     return false;
   }
-  png_init_io(png, out);
+  if (out) {
+    png_init_io(png, out);
+  } else {
+    png_set_write_fn(png, memory, append, nullptr);
+  }
   // cv::imwrite's defaults, tuned by OpenCV for speed.
   png_set_filter(png, PNG_FILTER_TYPE_BASE, PNG_FILTER_SUB);
   png_set_compression_level(png, 1);
@@ -175,11 +185,20 @@ bool write_png(const fs::path& path, const cv::Mat& image) {
   for (int y = 0; y < image.rows; ++y) rows[static_cast<std::size_t>(y)] = const_cast<png_bytep>(image.ptr<unsigned char>(y));
   File out{std::fopen(path.c_str(), "wb")};
   if (!out.f) return false;
-  if (!encode(out.f, image, rows)) return false;
+  if (!encode(out.f, nullptr, image, rows)) return false;
   const bool flushed = std::fflush(out.f) == 0 && !std::ferror(out.f);
   const bool closed = std::fclose(out.f) == 0;
   out.f = nullptr;
   return flushed && closed;
+}
+
+std::vector<unsigned char> png_bytes(const cv::Mat& image) {
+  std::vector<unsigned char> memory;
+  if (image.empty() || (image.type() != CV_8UC1 && image.type() != CV_8UC3)) return memory;
+  std::vector<png_bytep> rows(static_cast<std::size_t>(image.rows));
+  for (int y = 0; y < image.rows; ++y) rows[static_cast<std::size_t>(y)] = const_cast<png_bytep>(image.ptr<unsigned char>(y));
+  if (!encode(nullptr, &memory, image, rows)) memory.clear();
+  return memory;
 }
 
 } // namespace gv

@@ -6,6 +6,7 @@
 
 #include <filesystem>
 #include <optional>
+#include <vector>
 
 namespace gv {
 
@@ -29,5 +30,8 @@ namespace gv {
 // cv::imwrite defaults (zlib level 1, the Sub filter, the RLE strategy), so that its files keep their
 // bytes. False when the file cannot be written or the image is of another type; the caller names it.
 [[nodiscard]] bool write_png(const std::filesystem::path& path, const cv::Mat& image);
+// The same PNG's bytes in memory (a texture inside another file, gv-export's glTF); empty when the image
+// is of another type.
+std::vector<unsigned char> png_bytes(const cv::Mat& image);
 
 } // namespace gv

@@ -6,6 +6,7 @@ add_library(gv_shared STATIC
   context.cpp
   error.cpp
   geometry_image_normals.cpp
+  lod_levels.cpp
   memory_check.cpp
   mesh_arrays.cpp
   mesh_topology.cpp

@@ -405,15 +405,6 @@ std::vector<std::uint32_t> level_indices(int n) {
   return indices;
 }
 
-std::vector<int> lod_levels(int N) {
-  std::vector<int> levels;
-  for (int n = N; levels.size() < 3 && n >= 3; n = (n - 1) / 2 + 1) {
-    levels.push_back(n);
-    if ((n - 1) % 2 != 0 || (n - 1) / 2 + 1 < 65) break;
-  }
-  return levels;
-}
-
 int automatic_lod(const std::vector<int>& level_sizes, double pixels) {
   // The coarsest level with a grid row per 4 pixels of height: the character's height spans half to
   // all of an n² image's n − 1 rows, so its triangles' edges are 2 to 4 pixels long, where a finer grid

@@ -11,6 +11,7 @@
 // up (at these sizes a triangle covers a pixel or a few), back faces are culled, and the character is
 // drawn before the floor so that the floor behind it fails the depth test unshaded. Everything is
 // drawn into an offscreen framebuffer of the output size, which is then read back or shown.
+#include "libshared/lod_levels.h"
 #include "tools/gv-play/content.h"
 
 #include <Eigen/Core>
@@ -66,9 +67,6 @@ int index_pitch(int n);
 // The octahedral triangulation of an n² level (octahedral_triangles) in that numbering, in the order
 // that a software renderer's vertex cache reuses best: tile by tile.
 std::vector<std::uint32_t> level_indices(int n);
-// N of each level of detail of an N² clip: every 2nd texel of the level before, down to 65² and at most
-// three levels (257, 129, 65).
-std::vector<int> lod_levels(int N);
 // The level whose grid is just fine enough for a character `pixels` tall on screen.
 int automatic_lod(const std::vector<int>& level_sizes, double pixels);
 

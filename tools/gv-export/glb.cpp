@@ -1,0 +1,57 @@
+#include "tools/gv-export/glb.h"
+
+#include "libshared/error.h"
+
+#include <cstdint>
+#include <limits>
+
+namespace gv {
+
+namespace {
+
+void put32(std::vector<unsigned char>& out, std::uint32_t v) {
+  for (int k = 0; k < 4; ++k) out.push_back(static_cast<unsigned char>(v >> (8 * k)));
+}
+
+} // namespace
+
+int Glb::add(const std::string& array, nlohmann::ordered_json item) {
+  nlohmann::ordered_json& a = document[array];
+  if (a.is_null()) a = nlohmann::ordered_json::array();
+  a.push_back(std::move(item));
+  return static_cast<int>(a.size()) - 1;
+}
+
+int Glb::add_view(const void* data, std::size_t bytes, int target, int stride) {
+  buffer_.resize((buffer_.size() + 3) / 4 * 4, 0);
+  nlohmann::ordered_json view = {{"buffer", 0}, {"byteOffset", buffer_.size()}, {"byteLength", bytes}};
+  if (stride > 0) view["byteStride"] = stride;
+  if (target > 0) view["target"] = target;
+  const auto* p = static_cast<const unsigned char*>(data);
+  buffer_.insert(buffer_.end(), p, p + bytes);
+  return add("bufferViews", std::move(view));
+}
+
+std::vector<unsigned char> Glb::bytes(const std::string& path) {
+  buffer_.resize((buffer_.size() + 3) / 4 * 4, 0);
+  document["buffers"] = nlohmann::ordered_json::array({{{"byteLength", buffer_.size()}}});
+  std::string json = document.dump();
+  json.resize((json.size() + 3) / 4 * 4, ' ');
+  std::size_t total = 12 + 8 + json.size() + 8 + buffer_.size();
+  if (total > std::numeric_limits<std::uint32_t>::max())
+    throw Error(path, "would be " + std::to_string(total >> 20) + " MiB, past glTF's 4 GiB (try a smaller --size)");
+  std::vector<unsigned char> out;
+  out.reserve(total);
+  put32(out, 0x46546C67); // "glTF"
+  put32(out, 2);
+  put32(out, static_cast<std::uint32_t>(total));
+  put32(out, static_cast<std::uint32_t>(json.size()));
+  put32(out, 0x4E4F534A); // "JSON"
+  out.insert(out.end(), json.begin(), json.end());
+  put32(out, static_cast<std::uint32_t>(buffer_.size()));
+  put32(out, 0x004E4942); // "BIN"
+  out.insert(out.end(), buffer_.begin(), buffer_.end());
+  return out;
+}
+
+} // namespace gv
