@@ -2,10 +2,10 @@
 #
 # Imports a gv-export file with Blender's own glTF importer and checks it against what the file says:
 # the frame count of every clip, every frame's vertex count, the first clip's animation showing one frame
-# at a time in order, the first frame's bounding box in gv's
-# coordinates (z up, metres), and, imported a second time with "merge vertices", that the first frame
-# welds into a closed genus-0 mesh (every edge between two faces, V − E + F = 2) of as many vertices as the
-# file has distinct positions. One line per check on stdout; an exception (exit status 1) on a mismatch.
+# at a time in order, the first frame's bounding box in gv's coordinates (z up, metres), and, imported a
+# second time with "merge vertices", that the first frame welds into a closed genus-0 mesh (every edge
+# between two faces, V − E + F = 2) of as many vertices as the file has distinct positions with their
+# normals. One line per check on stdout; an exception (exit status 1) on a mismatch.
 import json
 import struct
 import sys
@@ -28,12 +28,12 @@ binary = data[20 + json_length + 8:]
 nodes, meshes, accessors, views = gltf["nodes"], gltf["meshes"], gltf["accessors"], gltf["bufferViews"]
 
 
-def positions(node):
-    """The first primitive's POSITION accessor of a frame node: the accessor and its quantised points."""
-    accessor = accessors[meshes[nodes[node]["mesh"]]["primitives"][0]["attributes"]["POSITION"]]
+def attribute(node, name, form):
+    """A frame node's attribute (POSITION: 3 uint16, NORMAL: 3 int8): its accessor and its values."""
+    accessor = accessors[meshes[nodes[node]["mesh"]]["primitives"][0]["attributes"][name]]
     view = views[accessor["bufferView"]]
     start = view.get("byteOffset", 0) + accessor.get("byteOffset", 0)
-    return accessor, [struct.unpack_from("<3H", binary, start + i * view["byteStride"]) for i in range(accessor["count"])]
+    return accessor, [struct.unpack_from(form, binary, start + i * view["byteStride"]) for i in range(accessor["count"])]
 
 
 def check(what, got, expected):
@@ -76,7 +76,7 @@ obj = bpy.data.objects[nodes[frame0]["name"]]
 world = [obj.matrix_world @ v.co for v in obj.data.vertices]
 lo = [min(p[a] for p in world) for a in range(3)]
 hi = [max(p[a] for p in world) for a in range(3)]
-accessor, points = positions(frame0)
+accessor, points = attribute(frame0, "POSITION", "<3H")
 origin, step = nodes[first]["translation"], nodes[first]["scale"]
 file_lo = [origin[a] + accessor["min"][a] * step[a] for a in range(3)]
 file_hi = [origin[a] + accessor["max"][a] * step[a] for a in range(3)]
@@ -91,7 +91,9 @@ obj = bpy.data.objects[nodes[frame0]["name"]]
 bm = bmesh.new()
 bm.from_mesh(obj.data)
 v, e, f = len(bm.verts), len(bm.edges), len(bm.faces)
-check("first frame welded: vertices", v, len(set(points)))
+# Blender merges the vertices of one position and one normal: the seam's twins, which share both, and
+# nothing else but points of a surface that touches itself, which share a 16-bit position only.
+check("first frame welded: vertices", v, len(set(zip(points, attribute(frame0, "NORMAL", "<3b")[1]))))
 check("first frame welded: every edge between two faces", all(edge.is_manifold for edge in bm.edges), True)
 check("first frame welded: V - E + F", v - e + f, 2)
 print("ok")
