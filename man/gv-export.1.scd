@@ -87,11 +87,12 @@ gv-export walk.avi -o walk.glb
 gv-export graph.json --size 129 -o character.glb
 ```
 
-Check a file with the Khronos validator and open it in Blender:
+Check a file with the Khronos validator as gv's tests do (*scripts/setup --full* installs it), and open
+it in Blender, its frames welded into closed meshes:
 
 ```
-node tests/export/validate.mjs walk.glb
-blender --python-expr 'import bpy; bpy.ops.import_scene.gltf(filepath="walk.glb")'
+NODE_PATH=build/node/node_modules tests/export/gltf-validate walk.glb
+blender --python-expr 'import bpy; bpy.ops.import_scene.gltf(filepath="walk.glb", merge_vertices=True)'
 ```
 
 # SEE ALSO

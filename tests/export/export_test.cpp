@@ -46,7 +46,7 @@ gv::GeometryImage ellipsoid(int N, int t, bool transposed) {
   return g;
 }
 
-void write_clip(const std::string& path, int N, int frames, bool transposed) {
+void write_clip(const std::string& path, int N, int frames, bool transposed, bool colour = true) {
   Eigen::AlignedBox3f box;
   for (int t = 0; t < frames; ++t)
     for (const auto& p : ellipsoid(N, t, transposed).position) box.extend(p);
@@ -55,8 +55,13 @@ void write_clip(const std::string& path, int N, int frames, bool transposed) {
   h.level = ellipsoid(N, 0, false).level();
   h.frames = frames;
   h.fps = 20;
+  h.colour = colour;
   gv::GeometryVideoWriter writer(path, h);
-  for (int t = 0; t < frames; ++t) writer.add(ellipsoid(N, t, transposed), "frame");
+  for (int t = 0; t < frames; ++t) {
+    gv::GeometryImage image = ellipsoid(N, t, transposed);
+    if (!colour) image.colour.clear();
+    writer.add(image, "frame");
+  }
   writer.finish();
 }
 
@@ -274,6 +279,30 @@ TEST(Export, CoarserLevelAndSameBytes) {
   EXPECT_LT((m.point[static_cast<std::size_t>(10 * 65 + 20)] - full.P(20, 40).cast<double>()).norm(), 1e-6);
   EXPECT_THROW(gv::export_glb({dir / "clip.avi", dir / "c.glb", 33}), gv::UsageError);
   EXPECT_FALSE(std::filesystem::exists(dir / "c.glb"));
+}
+
+TEST(Export, WithoutColourGreyAndNoTexture) {
+  gv::test::ScratchFolder dir("export");
+  write_clip(dir / "clip.avi", 9, 2, false, false);
+  gv::export_glb({dir / "clip.avi", dir / "clip.glb", 0});
+  Glb g(dir / "clip.glb");
+  EXPECT_FALSE(g.doc.contains("images"));
+  EXPECT_FALSE(g.doc.contains("textures"));
+  EXPECT_FALSE(g.doc.contains("samplers"));
+  for (const auto& mesh : g.doc["meshes"]) EXPECT_FALSE(mesh["primitives"][0]["attributes"].contains("TEXCOORD_0"));
+  for (const auto& material : g.doc["materials"])
+    EXPECT_EQ(material["pbrMetallicRoughness"]["baseColorFactor"], json::array({0.7, 0.7, 0.7, 1.0}));
+  // Every accessor is used: by a mesh, or by the animation.
+  std::set<int> used;
+  for (const auto& mesh : g.doc["meshes"]) {
+    for (const auto& [name, a] : mesh["primitives"][0]["attributes"].items()) used.insert(a.get<int>());
+    used.insert(mesh["primitives"][0]["indices"].get<int>());
+  }
+  for (const auto& s : g.doc["animations"][0]["samplers"]) {
+    used.insert(s["input"].get<int>());
+    used.insert(s["output"].get<int>());
+  }
+  EXPECT_EQ(used.size(), g.doc["accessors"].size());
 }
 
 } // namespace

@@ -87,7 +87,6 @@ public:
     // gv's world is z up, glTF's y up: a quarter turn about x, (x, y, z) → (x, z, −y).
     const double h = std::sqrt(0.5);
     glb_.add("nodes", {{"name", name}, {"rotation", json::array({-h, 0.0, 0.0, h})}, {"children", json::array()}});
-    glb_.add("samplers", {{"magFilter", kLinear}, {"minFilter", kLinear}, {"wrapS", kClampToEdge}, {"wrapT", kClampToEdge}});
     // Node 0 is the character, then each clip's node followed by its frames' nodes.
     int next = 1;
     for (const auto& s : segments) {
@@ -175,11 +174,17 @@ private:
     if (it != grids_.end()) return it->second;
     SharedGrid& s = grids_[key];
     s.grid = level_grid(N, n);
-    s.uv = glb_.add("accessors", {{"bufferView", glb_.add_view(s.grid.uv.data(), s.grid.uv.size() * sizeof(Eigen::Vector2f), kVertices)},
-                                  {"componentType", kFloat},
-                                  {"count", s.grid.uv.size()},
-                                  {"type", "VEC2"}});
     return s;
+  }
+
+  // Written with the first frame that has colour: a clip without any leaves nothing unused.
+  int uv(SharedGrid& s) {
+    if (s.uv < 0)
+      s.uv = glb_.add("accessors", {{"bufferView", glb_.add_view(s.grid.uv.data(), s.grid.uv.size() * sizeof(Eigen::Vector2f), kVertices)},
+                                    {"componentType", kFloat},
+                                    {"count", s.grid.uv.size()},
+                                    {"type", "VEC2"}});
+    return s.uv;
   }
 
   int indices(SharedGrid& s, bool reversed) {
@@ -239,18 +244,20 @@ private:
                                         {"normalized", true},
                                         {"count", vertices},
                                         {"type", "VEC3"}});
+    json attributes = {{"POSITION", position}, {"NORMAL", normal}};
     json pbr = {{"metallicFactor", 0.0}, {"roughnessFactor", 1.0}};
     if (m.colour.empty()) {
       pbr["baseColorFactor"] = json::array({0.7, 0.7, 0.7, 1.0}); // gv-play's grey
     } else {
       std::vector<unsigned char> png = png_bytes(m.colour);
       int image = glb_.add("images", {{"bufferView", glb_.add_view(png.data(), png.size())}, {"mimeType", "image/png"}});
+      if (!glb_.document.contains("samplers"))
+        glb_.add("samplers", {{"magFilter", kLinear}, {"minFilter", kLinear}, {"wrapS", kClampToEdge}, {"wrapT", kClampToEdge}});
       int texture = glb_.add("textures", {{"sampler", 0}, {"source", image}});
       pbr["baseColorTexture"] = {{"index", texture}};
+      attributes["TEXCOORD_0"] = uv(shared);
     }
     int material = glb_.add("materials", {{"name", name}, {"pbrMetallicRoughness", pbr}});
-    json attributes = {{"POSITION", position}, {"NORMAL", normal}, {"TEXCOORD_0", shared.uv}};
-    if (m.colour.empty()) attributes.erase("TEXCOORD_0");
     return glb_.add("meshes", {{"name", name},
                                {"primitives", json::array({{{"attributes", attributes},
                                                             {"indices", indices(shared, m.reversed)},
