@@ -165,7 +165,7 @@ public:
     glb_.add("animations", std::move(animation));
   }
 
-  std::vector<unsigned char> bytes(const std::string& path) { return glb_.bytes(path); }
+  std::size_t write(std::ostream& out, const std::string& path) { return glb_.write(out, path); }
 
 private:
   SharedGrid& grid(int N, int n) {
@@ -289,13 +289,11 @@ ExportSummary export_glb(const ExportOptions& options) {
   }
   for (std::size_t c = 0; c < segments.size(); ++c) document.add_animation(c, segments, fps);
 
-  std::vector<unsigned char> bytes = document.bytes(options.output);
   std::ofstream file(out.temp_path(), std::ios::binary);
-  file.write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
+  summary.bytes = document.write(file, options.output);
   file.close();
   if (!file) throw Error(options.output, "cannot write: " + std::string(std::strerror(errno)));
   out.commit();
-  summary.bytes = bytes.size();
   stats()["clips"] = summary.clips;
   stats()["frames"] = summary.frames;
   stats()["size"] = options.size > 0 ? options.size : segments.front().header.size;

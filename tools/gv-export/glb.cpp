@@ -32,7 +32,7 @@ int Glb::add_view(const void* data, std::size_t bytes, int target, int stride) {
   return add("bufferViews", std::move(view));
 }
 
-std::vector<unsigned char> Glb::bytes(const std::string& path) {
+std::size_t Glb::write(std::ostream& out, const std::string& path) {
   buffer_.resize((buffer_.size() + 3) / 4 * 4, 0);
   document["buffers"] = nlohmann::ordered_json::array({{{"byteLength", buffer_.size()}}});
   std::string json = document.dump();
@@ -40,18 +40,20 @@ std::vector<unsigned char> Glb::bytes(const std::string& path) {
   std::size_t total = 12 + 8 + json.size() + 8 + buffer_.size();
   if (total > std::numeric_limits<std::uint32_t>::max())
     throw Error(path, "would be " + std::to_string(total >> 20) + " MiB, past glTF's 4 GiB (try a smaller --size)");
-  std::vector<unsigned char> out;
-  out.reserve(total);
-  put32(out, 0x46546C67); // "glTF"
-  put32(out, 2);
-  put32(out, static_cast<std::uint32_t>(total));
-  put32(out, static_cast<std::uint32_t>(json.size()));
-  put32(out, 0x4E4F534A); // "JSON"
-  out.insert(out.end(), json.begin(), json.end());
-  put32(out, static_cast<std::uint32_t>(buffer_.size()));
-  put32(out, 0x004E4942); // "BIN"
-  out.insert(out.end(), buffer_.begin(), buffer_.end());
-  return out;
+  std::vector<unsigned char> head;
+  put32(head, 0x46546C67); // "glTF"
+  put32(head, 2);
+  put32(head, static_cast<std::uint32_t>(total));
+  put32(head, static_cast<std::uint32_t>(json.size()));
+  put32(head, 0x4E4F534A); // "JSON"
+  out.write(reinterpret_cast<const char*>(head.data()), static_cast<std::streamsize>(head.size()));
+  out.write(json.data(), static_cast<std::streamsize>(json.size()));
+  head.clear();
+  put32(head, static_cast<std::uint32_t>(buffer_.size()));
+  put32(head, 0x004E4942); // "BIN"
+  out.write(reinterpret_cast<const char*>(head.data()), static_cast<std::streamsize>(head.size()));
+  out.write(reinterpret_cast<const char*>(buffer_.data()), static_cast<std::streamsize>(buffer_.size()));
+  return total;
 }
 
 } // namespace gv

@@ -4,6 +4,7 @@
 #include <nlohmann/json.hpp>
 
 #include <cstddef>
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -19,9 +20,10 @@ public:
   // index. target: 34962 (vertex attributes), 34963 (indices) or 0; stride 0: tightly packed.
   int add_view(const void* data, std::size_t bytes, int target = 0, int stride = 0);
   std::size_t buffer_bytes() const { return buffer_.size(); }
-  // The file: the 12-byte header, the JSON chunk (padded with spaces) and the BIN chunk (with zeros).
-  // Throws gv::Error naming `path` past glTF's 4 GiB.
-  std::vector<unsigned char> bytes(const std::string& path);
+  // Writes the file: the 12-byte header, the JSON chunk (padded with spaces) and the BIN chunk (with
+  // zeros), the buffer straight from memory; returns its bytes. Throws gv::Error naming `path` past
+  // glTF's 4 GiB.
+  std::size_t write(std::ostream& out, const std::string& path);
 
 private:
   std::vector<unsigned char> buffer_;
