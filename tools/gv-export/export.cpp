@@ -69,7 +69,7 @@ std::vector<Segment> segments_of(const std::string& input, double& fps) {
 
 json vec3(const Eigen::Vector3d& v) { return json::array({v.x(), v.y(), v.z()}); }
 
-// The triangles, texture coordinates and sampler of one level, shared by every frame drawn on it.
+// The triangles and texture coordinates of one level, shared by every frame drawn on it.
 struct SharedGrid {
   LevelGrid grid;
   int uv = -1;
@@ -140,7 +140,8 @@ public:
                                           {"componentType", kFloat},
                                           {"count", times.size()},
                                           {"type", "VEC3"}});
-      animation["channels"].push_back({{"sampler", animation["samplers"].size()}, {"target", {{"node", node}, {"path", "scale"}}}});
+      animation["channels"].push_back(
+          {{"sampler", animation["samplers"].size()}, {"target", {{"node", node}, {"path", "scale"}}}});
       animation["samplers"].push_back({{"input", input}, {"output", output}, {"interpolation", "STEP"}});
     };
     const int frames = segments[c].header.frames;
@@ -180,7 +181,8 @@ private:
   // Written with the first frame that has colour: a clip without any leaves nothing unused.
   int uv(SharedGrid& s) {
     if (s.uv < 0)
-      s.uv = glb_.add("accessors", {{"bufferView", glb_.add_view(s.grid.uv.data(), s.grid.uv.size() * sizeof(Eigen::Vector2f), kVertices)},
+      s.uv = glb_.add("accessors", {{"bufferView", glb_.add_view(s.grid.uv.data(),
+                                                                 s.grid.uv.size() * sizeof(Eigen::Vector2f), kVertices)},
                                     {"componentType", kFloat},
                                     {"count", s.grid.uv.size()},
                                     {"type", "VEC2"}});
