@@ -51,17 +51,17 @@ std::filesystem::path temporary_beside(const std::filesystem::path& path, const 
 
 } // namespace
 
-AtomicOutput::AtomicOutput(std::filesystem::path path) : path_(std::move(path)) {
+AtomicTarget::~AtomicTarget() {
+  if (!committed_) {
+    std::error_code ec;
+    std::filesystem::remove_all(temp_, ec);
+  }
+}
+
+AtomicOutput::AtomicOutput(std::filesystem::path path) : AtomicTarget(std::move(path)) {
   if (path_.empty()) throw Error("", "empty output path");
   temp_ = temporary_beside(path_, path_.stem().string(), path_.extension().string());
   if (std::filesystem::is_directory(path_)) throw Error(path_.string(), "is a folder");
-}
-
-AtomicOutput::~AtomicOutput() {
-  if (!committed_) {
-    std::error_code ec;
-    std::filesystem::remove(temp_, ec);
-  }
 }
 
 void AtomicOutput::commit() {
@@ -72,20 +72,13 @@ void AtomicOutput::commit() {
   committed_ = true;
 }
 
-AtomicFolder::AtomicFolder(std::filesystem::path path) : path_(std::move(path)) {
+AtomicFolder::AtomicFolder(std::filesystem::path path) : AtomicTarget(std::move(path)) {
   if (path_.empty() || path_.filename().empty()) throw Error(path_.string(), "not a folder name");
   temp_ = temporary_beside(path_, path_.filename().string(), "");
   std::error_code ec;
   if (std::filesystem::exists(path_, ec) && !std::filesystem::is_directory(path_, ec))
     throw Error(path_.string(), "is a file, not a folder");
   if (!std::filesystem::create_directory(temp_, ec)) throw Error(path_.string(), "cannot create: " + ec.message());
-}
-
-AtomicFolder::~AtomicFolder() {
-  if (!committed_) {
-    std::error_code ec;
-    std::filesystem::remove_all(temp_, ec);
-  }
 }
 
 void AtomicFolder::commit() {
